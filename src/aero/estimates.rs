@@ -1,11 +1,14 @@
-//! Closed-form flutter estimates (Selberg, van der Put) from the first heave and torsion
+//! Closed-form flutter estimates (Selberg, Rocard, van der Put) from the first heave and torsion
 //! frequencies and the deck's mass and mass moment of inertia per unit length.
 //!
 //! Symbols (SI): deck width `B` [m] and half-width `b = B/2`; mass per unit length `m` [kg/m];
 //! mass moment of inertia per unit length about the shear centre `I` [kg m^2/m]; radius of
 //! gyration `r = sqrt(I/m)` [m]; heave and torsion frequencies `f_h`, `f_t` [Hz],
-//! `omega = 2 pi f`; air density `rho` [kg/m^3]. Both formulas approximate the coupled
-//! (two-degree-of-freedom) flutter of a thin flat plate, so they need `f_h < f_t`.
+//! `omega = 2 pi f`; air density `rho` [kg/m^3]. All three formulas approximate the coupled
+//! (two-degree-of-freedom) flutter of a thin flat plate (Theodorsen's forces) whose mass centre
+//! is on its shear centre, without structural damping, so they need `f_h < f_t`; what each one
+//! assumes and how far it was checked is in [`SELBERG`], [`ROCARD`], [`VAN_DER_PUT`], and the
+//! run result carries it beside each number.
 //!
 //! **Selberg** (A. Selberg, *Oscillation and aerodynamic stability of suspension bridges*, Acta
 //! Polytechnica Scandinavica, Civil Engineering and Building Construction Series 13, Oslo, 1961):
@@ -18,7 +21,20 @@
 //! `U_f = 3.71 f_t B sqrt( m r / (rho B^3) (1 - (f_h/f_t)^2) )` (`0.44 * 2 pi * sqrt(2 sqrt(8)/pi)
 //! = 3.7098`). The same two forms are coded, with these definitions of `nu` and `mu`, as
 //! `Selberg2` and `Selberg1` in E. Cheynet's `VcrFlutter.m` (github.com/ECheynet/FlutterBridge_FD),
-//! which served as a cross-check of the form.
+//! the latter with the constant rounded to 3.72 (+0.28 %). Checked against that code (a secondary
+//! source); Selberg's paper itself was not available.
+//!
+//! **Rocard** (Y. Rocard, *Instabilité des ponts suspendus dans le vent - expériences sur modèle
+//! réduit*, National Physical Laboratory, Teddington, Paper 10, 1963), with the same `nu` and `mu`:
+//!
+//! ```text
+//! U_f = 0.443 B omega_t sqrt( (1 - (f_h/f_t)^2) / mu * 2 nu / (1 + nu) )
+//! ```
+//!
+//! in the form `VcrFlutter.m` codes it (`Rocard`): on the IABSE TG3.1 two-degree-of-freedom
+//! section (B = 31 m, 22 740 kg/m, 2.47e6 kg m^2/m, 0.100 and 0.278 Hz, 1.22 kg/m^3; exact
+//! flat-plate flutter 77.45 m/s) it gives 76.65 m/s, Selberg 76.17 (76.39 with the rounded
+//! 3.72). Checked against that code only; Rocard's paper was not available.
 //!
 //! **van der Put** (T. A. C. M. van der Put, *Rigidity of structures against aerodynamic forces*,
 //! IABSE Publications 36-I, 1976, 189-196), with `epsilon = f_t/f_h` and `mu_v = m/(pi rho b^2)`:
@@ -27,21 +43,25 @@
 //! U_f = omega_h b [1 + (epsilon - 1/2) sqrt(0.72 mu_v r / b)]
 //! ```
 //!
-//! in the form it is usually quoted in the bridge literature. What could be checked here: the
-//! Chinese specification JTG/T 3360-01-2018 (Eq. 7.5.4-2, "ideal flat plate" flutter speed, as
-//! coded in a public calculator, github: `calla`, `JTG/T 3360-01-2018` module) uses
+//! in the form it is usually quoted in the bridge literature. **Unverified**: neither the paper
+//! nor a public code of this formula was found (searched: the 2019 paper's text, which quotes a
+//! value from its reference 18 without the formula, and public code and pages), so the constant
+//! 0.72 is not confirmed, and the run result says so. What could be checked: the Chinese
+//! specification JTG/T 3360-01-2018 (Eq. 7.5.4-2, "ideal flat plate" flutter speed, as coded in a
+//! public calculator, github: `calla`, `JTG/T 3360-01-2018` module) uses
 //! `U = 2.5 sqrt(mu_v r/b) f_t B` with the same `mu_v = m/(pi rho b^2)`, `r = sqrt(I/m)`: the
 //! large-`epsilon` limit of the formula above is `pi sqrt(0.72) sqrt(mu_v r/b) f_t B =
 //! 2.67 sqrt(mu_v r/b) f_t B`, so the `sqrt(mu_v r / b)` dependence and the size of the constant
-//! agree. The primary paper (and the 2004 edition of that specification, which as far as we
-//! recall carries the full formula) were not available to confirm the constant 0.72.
+//! agree, to 7 %.
 //!
 //! For the paper's plate (`m = 1.0e5 kg/m`, `I = 1.3333e7 kg m^2/m`, `B = 40 m`,
-//! `f_h = 0.0189 Hz`, `f_t = 0.2050 Hz`, `rho = 1.225 kg/m^3`): Selberg gives 116.2 m/s and van der
-//! Put 130.1 m/s. The paper's Table 2 quotes 121.9 m/s for "van der Put" (taken from its
-//! reference 18, whose inputs are not given); the formula above with the paper's inputs does not
-//! reproduce it (+6.7 %). For comparison, the two-degree-of-freedom flat-plate flutter with exact
-//! Theodorsen forces is about 112.8 m/s (notes Sec. 8).
+//! `f_h = 0.0189 Hz`, `f_t = 0.2050 Hz`, `rho = 1.225 kg/m^3`): Selberg gives 116.2 m/s, Rocard
+//! 115.9 m/s and van der Put 130.1 m/s. The paper's Table 2 quotes 121.9 m/s for "van der Put"
+//! (taken from its reference 18, whose inputs are not given); the formula above with the paper's
+//! inputs does not reproduce it (+6.7 %). For comparison, the two-degree-of-freedom flat-plate
+//! flutter with exact Theodorsen forces is about 112.8 m/s (notes Sec. 8).
+
+use serde::Serialize;
 
 use crate::error::{Error, FieldError, Result};
 
@@ -121,6 +141,20 @@ pub fn selberg(p: &SectionProperties) -> Result<f64> {
     Ok(0.44 * b_full * omega_t * ((1.0 - gamma * gamma) * nu.sqrt() / mu).sqrt())
 }
 
+/// Rocard's flutter speed U_f [m/s] (module docs); `Error::Invalid` for non-positive or
+/// non-finite inputs or `f_h >= f_t`. Never NaN.
+pub fn rocard(p: &SectionProperties) -> Result<f64> {
+    use std::f64::consts::PI;
+    p.checked()?;
+    let b_full = p.width;
+    let r = p.radius_of_gyration();
+    let nu = 8.0 * r * r / (b_full * b_full);
+    let mu = PI * p.air_density * b_full * b_full / (2.0 * p.mass);
+    let gamma = p.heave_frequency_hz / p.torsion_frequency_hz;
+    let omega_t = 2.0 * PI * p.torsion_frequency_hz;
+    Ok(0.443 * b_full * omega_t * ((1.0 - gamma * gamma) / mu * 2.0 * nu / (1.0 + nu)).sqrt())
+}
+
 /// van der Put's flutter speed U_f [m/s] (module docs); `Error::Invalid` for non-positive or
 /// non-finite inputs or `f_h >= f_t`. Never NaN.
 pub fn van_der_put(p: &SectionProperties) -> Result<f64> {
@@ -133,3 +167,43 @@ pub fn van_der_put(p: &SectionProperties) -> Result<f64> {
     let omega_h = 2.0 * PI * p.heave_frequency_hz;
     Ok(omega_h * b * (1.0 + (epsilon - 0.5) * (0.72 * mu * r / b).sqrt()))
 }
+
+/// What a closed-form estimate assumes and how far its formula was checked against its source.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Basis {
+    /// The formula's assumptions (the system it describes).
+    pub assumes: &'static str,
+    /// The formula's source.
+    pub source: &'static str,
+    /// Whether the formula as coded was checked against its source, and against what.
+    pub verified: bool,
+    /// What the check was, or why there was none.
+    pub check: &'static str,
+}
+
+/// The assumptions the three formulas share.
+const FLAT_PLATE_2DOF: &str = "thin flat plate (Theodorsen's forces), coupled flutter of the first heave and torsion modes only, mass centre on the shear centre, no structural damping, f_h < f_t";
+
+/// Selberg's formula (module docs).
+pub const SELBERG: Basis = Basis {
+    assumes: FLAT_PLATE_2DOF,
+    source: "A. Selberg, Oscillation and aerodynamic stability of suspension bridges, Acta Polytechnica Scandinavica Ci 13, 1961",
+    verified: true,
+    check: "against a secondary source: E. Cheynet's VcrFlutter.m (github.com/ECheynet/FlutterBridge_FD), its 'Selberg2' form; the paper itself was not available",
+};
+
+/// Rocard's formula (module docs).
+pub const ROCARD: Basis = Basis {
+    assumes: FLAT_PLATE_2DOF,
+    source: "Y. Rocard, Instabilite des ponts suspendus dans le vent, NPL Paper 10, Teddington, 1963",
+    verified: true,
+    check: "against a secondary source: E. Cheynet's VcrFlutter.m (github.com/ECheynet/FlutterBridge_FD), its 'Rocard' form (76.65 m/s on the IABSE TG3.1 section); the paper itself was not available",
+};
+
+/// van der Put's formula (module docs).
+pub const VAN_DER_PUT: Basis = Basis {
+    assumes: FLAT_PLATE_2DOF,
+    source: "T. A. C. M. van der Put, Rigidity of structures against aerodynamic forces, IABSE Publications 36-I, 1976",
+    verified: false,
+    check: "unverified: the constant 0.72 is the form quoted in the bridge literature, not confirmed from the paper; with the 2019 paper's inputs it gives 6.7 % above the paper's quoted 121.9 m/s",
+};

@@ -152,13 +152,43 @@ pub struct ComplexValue {
     pub im: f64,
 }
 
-/// Closed-form estimates [m/s].
+/// Closed-form estimates [m/s] (`null` where a formula does not apply, e.g. f_h >= f_t), each
+/// with what it assumes and whether it was checked against its source.
 #[derive(Clone, Debug, Serialize)]
 pub struct EstimatesResult {
     /// Selberg's formula U_f [m/s].
     pub selberg: Option<f64>,
-    /// van der Put's formula U_f [m/s].
+    /// Rocard's formula U_f [m/s].
+    pub rocard: Option<f64>,
+    /// van der Put's formula U_f [m/s] (unverified: see `basis.van_der_put`).
     pub van_der_put: Option<f64>,
+    /// What each formula assumes, its source and how far it was checked.
+    pub basis: EstimateBases,
+}
+
+/// The [`crate::aero::estimates::Basis`] of each estimate.
+#[derive(Clone, Debug, Serialize)]
+pub struct EstimateBases {
+    /// Selberg's.
+    pub selberg: crate::aero::estimates::Basis,
+    /// Rocard's.
+    pub rocard: crate::aero::estimates::Basis,
+    /// van der Put's.
+    pub van_der_put: crate::aero::estimates::Basis,
+}
+
+impl EstimatesResult {
+    /// No estimate (no first heave or torsion mode to take them from).
+    pub fn none() -> EstimatesResult {
+        EstimatesResult { selberg: None, rocard: None, van_der_put: None, basis: EstimateBases::of_formulas() }
+    }
+}
+
+impl EstimateBases {
+    fn of_formulas() -> EstimateBases {
+        use crate::aero::estimates::{ROCARD, SELBERG, VAN_DER_PUT};
+        EstimateBases { selberg: SELBERG, rocard: ROCARD, van_der_put: VAN_DER_PUT }
+    }
 }
 
 /// The whole result of `run`.
@@ -659,14 +689,14 @@ fn deck_flutter_mode(deck: &DeckModel, load: &SectionLoad, physical: &DVector<Co
     (flutter_mode(y, w, alpha, deck.width() / 2.0), rot / scale)
 }
 
-/// Selberg and van der Put from the first symmetric heave and torsion modes and the deck's mass
+/// Selberg, Rocard and van der Put from the first symmetric heave and torsion modes and the deck's mass
 /// and polar inertia per unit length: a flat plate's m = rho t B and I = rho t B^3 / 12 (about
 /// mid-width), a cross-section's from its strips and line masses (about its mass centre).
 fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> EstimatesResult {
     let (Some(deck), Some(h), Some(t)) =
         (&model.deck, first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion))
     else {
-        return EstimatesResult { selberg: None, van_der_put: None };
+        return EstimatesResult::none();
     };
     let (mass, mass_moment) = if deck.cross_section.is_none() {
         let mass = deck.density * deck.thickness * deck.width;
@@ -685,11 +715,13 @@ fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> Estimates
     })
 }
 
-/// Both estimates; `null` where a formula does not apply (e.g. f_h >= f_t).
+/// The three estimates; `null` where a formula does not apply (e.g. f_h >= f_t).
 fn estimates(p: &crate::aero::estimates::SectionProperties) -> EstimatesResult {
     EstimatesResult {
         selberg: crate::aero::estimates::selberg(p).ok(),
+        rocard: crate::aero::estimates::rocard(p).ok(),
         van_der_put: crate::aero::estimates::van_der_put(p).ok(),
+        basis: EstimateBases::of_formulas(),
     }
 }
 

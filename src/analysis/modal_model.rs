@@ -172,13 +172,13 @@ pub(super) fn modal_system<'a>(model: &'a Model, m: &ModalModel, used: &[usize])
     ModalSystem { model, width: m.width, offset: m.elastic_axis, omega, damping, groups }
 }
 
-/// Selberg and van der Put with the equivalent mass and inertia per unit length of the first
+/// Selberg, Rocard and van der Put with the equivalent mass and inertia per unit length of the first
 /// heave and torsion modes, `m = M_h / int h^2 dy`, `I = M_t / int alpha^2 dy`.
 fn modal_estimates(model: &Model, m: &ModalModel, modes: &[Mode]) -> EstimatesResult {
     let weights = integration_weights(&m.positions, m.integration, |_| true);
     let first = |kind| modes.iter().find(|x| x.kind == kind);
     let (Some(h), Some(t)) = (first(ModeKind::Heave), first(ModeKind::Torsion)) else {
-        return EstimatesResult { selberg: None, van_der_put: None };
+        return EstimatesResult::none();
     };
     let integral = |mode: &crate::model::ModalMode, c: usize| {
         let v = DMatrix::from_fn(m.positions.len(), 1, |r, _| mode.at(r)[c]);

@@ -450,9 +450,12 @@ function render() {
   showExtendSweep(r, model);
   setValue('divergence-wind-speed', f.divergence_wind_speed, { none: 'none in range' });
   if (f.divergence_wind_speed != null) $('divergence-wind-speed').textContent += ' m/s';
-  for (const [id, v] of [['selberg', r.estimates?.selberg], ['van-der-put', r.estimates?.van_der_put]]) {
+  for (const [id, key] of [['selberg', 'selberg'], ['rocard', 'rocard'], ['van-der-put', 'van_der_put']]) {
+    const v = r.estimates?.[key];
+    const basis = r.estimates?.basis?.[key];
     setValue(id, v, { none: 'not applicable' });
-    if (v != null) $(id).textContent += ' m/s';
+    if (v != null) $(id).textContent += basis && !basis.verified ? ' m/s (unverified formula)' : ' m/s';
+    $(id).title = basis ? `Assumes: ${basis.assumes}. Source: ${basis.source}. Check: ${basis.check}.` : '';
   }
   $('unknowns').textContent = String(r.unknowns);
   $('elapsed').textContent = `${formatValue(r.elapsed_ms / 1000, 3)} s`;
