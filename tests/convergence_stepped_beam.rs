@@ -1,7 +1,7 @@
 //! A deck of two materials (`deck.segments`): a narrow flat plate, 100 m simply supported, steel
 //! from 40 to 100 m and concrete from 0 to 40 m (the bending rigidity jumps by 6, the mass by 3.1),
 //! against the stepped Euler beam's frequency equation (transfer matrices of the two uniform
-//! pieces, roots by bisection: `closed_form::stepped_beam_hz`). With nu = 0 and one strip the
+//! pieces, roots by bisection: `tests/common/closed_form.rs`, `stepped_beam_hz`). With nu = 0 and one strip the
 //! Kirchhoff plate in heave is that beam (no Poisson coupling, no rotary inertia).
 //!
 //! Where `E I` jumps, `E I w''` is continuous and so `w''` jumps. With a single knot at the
@@ -11,7 +11,10 @@
 
 use serde_json::json;
 use stripflutter::analysis;
-use stripflutter::structure::closed_form::{stepped_beam_hz, BeamPiece};
+#[path = "common/closed_form.rs"]
+mod closed_form;
+
+use closed_form::{stepped_beam_hz, BeamPiece};
 use stripflutter::structure::modal::ModeKind;
 
 /// Sections of the study: multiples of 5, so the knots are equally spaced (the change at 0.4 L).

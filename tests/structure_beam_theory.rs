@@ -1,9 +1,12 @@
-//! Strip frequencies against beam and plate theory (see `stripflutter::structure::closed_form`): simply
+//! Strip frequencies against beam and plate theory (`tests/common/closed_form.rs`, with sources): simply
 //! supported heave between the beam and the cylindrical-bending values, approaching the beam as the
 //! deck narrows; torsion against Vlasov's torsion with warping; clamped-clamped heave against the
 //! clamped beam.
 
-use stripflutter::structure::closed_form::{clamped_beam_hz, simply_supported_beam_hz, torsion_hz, DeckProperties};
+#[path = "common/closed_form.rs"]
+mod closed_form;
+
+use closed_form::{clamped_beam_hz, simply_supported_beam_hz, torsion_hz, DeckProperties};
 use stripflutter::structure::assembly::DeckModel;
 use stripflutter::structure::modal::{natural_modes, Mode};
 use stripflutter::model::{Deck, Mesh, NamedSupport, Support, Supports};
@@ -86,4 +89,58 @@ fn clamped_heave_matches_the_clamped_beam() {
     let beam = clamped_beam_hz(1, d.span, p.beam_rigidity, p.mass);
     let f = find(&modes(&d, NamedSupport::Clamped, 4, 16), "symmetric heave 1").frequency_hz;
     assert!((f - beam).abs() < CLAMPED_TOLERANCE * beam);
+}
+
+/// The oracles themselves against published values (roots to 10 digits from Blevins, Table 8-1;
+/// the paper plate's beam values of notes Sec. 8) and against each other.
+mod closed_form_checks {
+    use super::closed_form::*;
+    use stripflutter::structure::deck::Deck;
+
+    /// Published roots are given to 10 digits.
+    const ROOT_TOL: f64 = 1e-9;
+    /// Notes Sec. 8 quotes four significant digits.
+    const NOTES_TOL: f64 = 5e-4;
+
+    #[test]
+    fn stepped_beam_of_equal_pieces_is_the_uniform_beam() {
+        let piece = |length| BeamPiece { length, rigidity: 1.3e10, mass: 6280.0 };
+        let f = stepped_beam_hz(&[piece(40.0), piece(25.0), piece(35.0)], 4);
+        for (n, &fn_) in f.iter().enumerate() {
+            let exact = simply_supported_beam_hz(n + 1, 100.0, 1.3e10, 6280.0);
+            assert!((fn_ / exact - 1.0).abs() < ROOT_TOL, "mode {} {fn_} against {exact}", n + 1);
+        }
+        // Mirrored pieces give the same beam.
+        let stepped = [BeamPiece { length: 40.0, rigidity: 2.0e9, mass: 2000.0 }, piece(60.0)];
+        let mirrored = [piece(60.0), stepped[0]];
+        for (a, b) in stepped_beam_hz(&stepped, 3).iter().zip(stepped_beam_hz(&mirrored, 3)) {
+            assert!((a / b - 1.0).abs() < ROOT_TOL, "{a} against {b}");
+        }
+    }
+
+    #[test]
+    fn clamped_roots() {
+        assert!((clamped_beam_root(1) - 4.730_040_745).abs() < ROOT_TOL);
+        assert!((clamped_beam_root(2) - 7.853_204_624).abs() < ROOT_TOL);
+        assert!((clamped_beam_root(3) - 10.995_607_838).abs() < ROOT_TOL);
+    }
+
+    #[test]
+    fn paper_plate_beam_values() {
+        let deck = Deck {
+            span: 300.0,
+            width: 40.0,
+            thickness: 1.0,
+            young_modulus: 3.5e10,
+            poisson_ratio: 1.0 / 6.0,
+            density: 2500.0,
+            ..Deck::default()
+        };
+        let p = DeckProperties::of(&deck);
+        let heave = simply_supported_beam_hz(1, 300.0, p.beam_rigidity, p.mass);
+        // Notes Sec. 8: 0.01885 Hz heave; 0.2041 Hz torsion without warping.
+        assert!((heave - 0.01885).abs() < NOTES_TOL * 0.01885);
+        let torsion = torsion_hz(1, 300.0, p.torsion_rigidity, 0.0, p.mass_moment);
+        assert!((torsion - 0.2041).abs() < NOTES_TOL * 0.2041);
+    }
 }

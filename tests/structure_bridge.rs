@@ -6,7 +6,10 @@ use std::f64::consts::PI;
 
 use stripflutter::structure::assembly::DeckModel;
 use stripflutter::structure::bridge::{deck_knots, BridgeModel, Cable, Elastic, Tower, Translation};
-use stripflutter::structure::closed_form::simply_supported_beam_hz;
+#[path = "common/closed_form.rs"]
+mod closed_form;
+
+use closed_form::simply_supported_beam_hz;
 use stripflutter::structure::deck::{Deck, Mesh, NamedSupport, Support, Supports};
 use stripflutter::structure::modal::ModeKind;
 use stripflutter::Error;

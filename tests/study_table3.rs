@@ -14,6 +14,15 @@ fn cell(load: AeroLoad, strips: usize, sections: usize) -> &'static GridCell {
     grid().cells.iter().find(|c| c.aero_load == load && c.strips == strips && c.sections == sections).unwrap()
 }
 
+/// The paper's Table 3 (tests/reference/table3.json cites it): its U_f [m/s] on `strips` x
+/// `sections`, lumped load.
+fn paper_speed(strips: usize, sections: usize) -> f64 {
+    static TABLE: OnceLock<serde_json::Value> = OnceLock::new();
+    let t = TABLE.get_or_init(|| serde_json::from_str(include_str!("reference/table3.json")).unwrap());
+    let index = |key: &str, n: usize| t[key].as_array().unwrap().iter().position(|x| x.as_u64() == Some(n as u64)).unwrap();
+    t["critical_wind_speed"][index("sections", sections)][index("strips", strips)].as_f64().unwrap()
+}
+
 fn speed(load: AeroLoad, strips: usize, sections: usize) -> f64 {
     cell(load, strips, sections).critical_wind_speed.unwrap()
 }
@@ -70,12 +79,11 @@ fn lumped_extrapolates_to_consistent_at_second_order() {
 fn lumped_grid_reproduces_the_papers_convergence() {
     for (strips, tolerance) in [(2, 0.005), (4, 0.015)] {
         let u20 = speed(AeroLoad::Lumped, strips, 20);
-        let (p20, _) = cell(AeroLoad::Lumped, strips, 20).paper.unwrap();
+        let p20 = paper_speed(strips, 20);
         assert!((u20 / p20 - 1.0).abs() < 0.02, "{strips} strips: {u20} vs paper {p20}");
         for sections in [4, 8] {
             let ours = speed(AeroLoad::Lumped, strips, sections) / u20;
-            let (p, _) = cell(AeroLoad::Lumped, strips, sections).paper.unwrap();
-            let paper = p / p20;
+            let paper = paper_speed(strips, sections) / p20;
             assert!((ours / paper - 1.0).abs() < tolerance, "{strips} strips, {sections} sections: {ours} vs paper {paper}");
         }
     }
@@ -101,6 +109,15 @@ fn strip_parity_does_not_move_the_critical_speed() {
     }
     // No cell carries a note about where the forces act: there is nothing to warn about.
     assert!(grid().cells.iter().all(|c| c.note.as_deref().is_none_or(|n| !n.contains("mid-width"))));
+}
+
+#[test]
+fn the_grid_prints_the_papers_table_3() {
+    // The CLI prints the paper's values beside its own: they are the table's.
+    for c in &grid().cells {
+        let (u, _) = c.paper.unwrap();
+        assert_eq!(u, paper_speed(c.strips, c.sections), "{} strips, {} sections", c.strips, c.sections);
+    }
 }
 
 #[test]

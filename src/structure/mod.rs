@@ -9,13 +9,12 @@
 //! vibration). The aerodynamic side: [`kinematics`] (the rigid-body motion of the cross-section
 //! that the self-excited forces see) -> [`section_load`] (those forces on the unknowns).
 //! The bridge around the deck: [`column`] (column strips: towers, piers) and [`cable`] (cable
-//! strips: stays) joined to it in [`bridge`]. [`closed_form`] holds the beam and plate formulas
-//! the tests compare with.
+//! strips: stays) joined to it in [`bridge`]. The beam and plate formulas the tests
+//! compare with are the tests' own (`tests/common/closed_form.rs`).
 
 pub mod assembly;
 pub mod bridge;
 pub mod cable;
-pub mod closed_form;
 pub mod column;
 pub mod deck;
 pub mod kinematics;

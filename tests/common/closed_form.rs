@@ -1,26 +1,34 @@
-//! Closed-form beam and plate frequencies that bound or approximate the strip solution (used by the
-//! tests; notes Sec. 8 quotes the beam values of the paper's plate).
+//! Closed-form beam and plate frequencies that bound or approximate the strip solution: test
+//! oracles, written here in the tests (the library has no use for them), each with its source.
+//! Included by the tests that need it (`#[path = "common/closed_form.rs"] mod closed_form;`).
 //!
-//! - Bending of a beam of rigidity `EI` and mass `m` per length, simply supported:
-//!   `f_n = (n pi / L)^2 sqrt(EI / m) / (2 pi)`; clamped-clamped: `(beta_n L)^2 / (2 pi L^2) sqrt(EI/m)`
-//!   with `cos(beta L) cosh(beta L) = 1` (`beta_1 L = 4.730`).
+//! - Bending of a uniform Euler-Bernoulli beam of rigidity `EI` and mass `m` per length, simply
+//!   supported: `f_n = (n pi / L)^2 sqrt(EI / m) / (2 pi)`; clamped-clamped:
+//!   `(beta_n L)^2 / (2 pi L^2) sqrt(EI/m)` with `cos(beta L) cosh(beta L) = 1` (`beta_1 L =
+//!   4.730041`, `beta_2 L = 7.853205`, `beta_3 L = 10.995608`): R. D. Blevins, *Formulas for
+//!   Natural Frequency and Mode Shape* (Van Nostrand Reinhold, 1979), Table 8-1; S. Timoshenko,
+//!   D. H. Young, W. Weaver, *Vibration Problems in Engineering*, 4th ed. (Wiley, 1974), Sec. 5.3.
 //! - A deck of width `B` and thickness `t` bends as a beam (`EI = E B t^3/12`, narrow deck) or in
 //!   cylindrical bending (`D B`, `D = E t^3/(12 (1 - nu^2))`, wide deck); a Kirchhoff plate lies
-//!   between the two.
-//! - Torsion with warping (Vlasov), simply supported:
-//!   `f_n = (n / 2L) sqrt((G J + E Gamma (n pi / L)^2) / I_m)`, `J = B t^3/3`, `Gamma = B^3 t^3/144`,
-//!   `I_m = rho t B^3/12`, `G = E / (2 (1 + nu))`.
+//!   between the two (S. Timoshenko, S. Woinowsky-Krieger, *Theory of Plates and Shells*, 2nd ed.,
+//!   McGraw-Hill 1959, Ch. 1, cylindrical bending).
+//! - Torsion with warping of a thin-walled beam (V. Z. Vlasov, *Thin-Walled Elastic Beams*, 2nd
+//!   ed., Israel Program for Scientific Translations, 1961; Timoshenko, Young, Weaver, Ch. 5),
+//!   simply supported (fork ends, free to warp):
+//!   `f_n = (n / 2L) sqrt((G J + E Gamma (n pi / L)^2) / I_m)`, with, for a flat plate,
+//!   `J = B t^3/3`, `Gamma = B^3 t^3/144`, `I_m = rho t B^3/12`, `G = E / (2 (1 + nu))`.
 //! - A simply supported beam of uniform pieces (a deck whose properties change along it): the
 //!   state `z = (w, w', EI w'', EI w''')` is continuous at every change and runs through a piece
 //!   of length `l` by the transfer matrix of the uniform beam (`beta^4 = m omega^2 / EI`, Krylov's
-//!   functions `S, T, U, V = (cosh +- cos)/2, (sinh +- sin)/2`, Pestel & Leckie, *Matrix Methods in
-//!   Elastomechanics*, 1963); with `w = EI w'' = 0` at both ends, the frequencies are the roots
-//!   of the 2 x 2 determinant of the whole transfer matrix's rows (w, EI w'') and columns
-//!   (w', EI w'''), found by a scan and bisection.
+//!   functions `S, T, U, V = (cosh +- cos)/2, (sinh +- sin)/2`, E. C. Pestel, F. A. Leckie,
+//!   *Matrix Methods in Elastomechanics*, McGraw-Hill, 1963); with `w = EI w'' = 0` at both ends,
+//!   the frequencies are the roots of the 2 x 2 determinant of the whole transfer matrix's rows
+//!   (w, EI w'') and columns (w', EI w'''), found by a scan and bisection.
+#![allow(dead_code)]
 
 use std::f64::consts::PI;
 
-use super::deck::Deck;
+use stripflutter::structure::deck::Deck;
 
 /// Section properties of a flat deck per unit span.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -174,56 +182,4 @@ pub fn stepped_beam_hz(pieces: &[BeamPiece], count: usize) -> Vec<f64> {
         r = next;
     }
     out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Published roots are given to 10 digits.
-    const ROOT_TOL: f64 = 1e-9;
-    /// Notes Sec. 8 quotes four significant digits.
-    const NOTES_TOL: f64 = 5e-4;
-
-    #[test]
-    fn stepped_beam_of_equal_pieces_is_the_uniform_beam() {
-        let piece = |length| BeamPiece { length, rigidity: 1.3e10, mass: 6280.0 };
-        let f = stepped_beam_hz(&[piece(40.0), piece(25.0), piece(35.0)], 4);
-        for (n, &fn_) in f.iter().enumerate() {
-            let exact = simply_supported_beam_hz(n + 1, 100.0, 1.3e10, 6280.0);
-            assert!((fn_ / exact - 1.0).abs() < ROOT_TOL, "mode {} {fn_} against {exact}", n + 1);
-        }
-        // Mirrored pieces give the same beam.
-        let stepped = [BeamPiece { length: 40.0, rigidity: 2.0e9, mass: 2000.0 }, piece(60.0)];
-        let mirrored = [piece(60.0), stepped[0]];
-        for (a, b) in stepped_beam_hz(&stepped, 3).iter().zip(stepped_beam_hz(&mirrored, 3)) {
-            assert!((a / b - 1.0).abs() < ROOT_TOL, "{a} against {b}");
-        }
-    }
-
-    #[test]
-    fn clamped_roots() {
-        assert!((clamped_beam_root(1) - 4.730_040_745).abs() < ROOT_TOL);
-        assert!((clamped_beam_root(2) - 7.853_204_624).abs() < ROOT_TOL);
-        assert!((clamped_beam_root(3) - 10.995_607_838).abs() < ROOT_TOL);
-    }
-
-    #[test]
-    fn paper_plate_beam_values() {
-        let deck = Deck {
-            span: 300.0,
-            width: 40.0,
-            thickness: 1.0,
-            young_modulus: 3.5e10,
-            poisson_ratio: 1.0 / 6.0,
-            density: 2500.0,
-            ..Deck::default()
-        };
-        let p = DeckProperties::of(&deck);
-        let heave = simply_supported_beam_hz(1, 300.0, p.beam_rigidity, p.mass);
-        // Notes Sec. 8: 0.01885 Hz heave; 0.2041 Hz torsion without warping.
-        assert!((heave - 0.01885).abs() < NOTES_TOL * 0.01885);
-        let torsion = torsion_hz(1, 300.0, p.torsion_rigidity, 0.0, p.mass_moment);
-        assert!((torsion - 0.2041).abs() < NOTES_TOL * 0.2041);
-    }
 }
