@@ -38,11 +38,16 @@ fn table2_multi_mode_critical_speed() {
 
 /// The self-excited forces follow the rigid-body motion of the cross-section, so the strip count
 /// and the line chosen to measure heave at must not move the result (issue 12). References:
-/// the issue's independent spline strip code, 111.93 m/s on this plate (0.2%, the issue's
-/// bound), and the notes' two-degree-of-freedom section of heave 1 and torsion 1 with Jones' C,
-/// 112.1 m/s at 0.1067 Hz (given to 4 digits: 0.1%).
-const STRIP_PARITY: f64 = 0.002;
+/// the issue's independent spline strip code, 111.93 m/s on this plate (measured +0.13 to
+/// +0.15 %; 0.2 %, the issue's bound for a code that differs in its load discretisation), and
+/// the notes' two-degree-of-freedom section of heave 1 and torsion 1 with Jones' C, 112.1 m/s at
+/// 0.1067 Hz (given to 4 digits, +-4.7e-4, plus the strips' own spread: 0.1%).
+const INDEPENDENT_CODE: f64 = 0.002;
 const TWO_DOF: f64 = 0.001;
+/// 1, 3 and 4 strips against 2 strips: measured +9.1e-5, -8.9e-5, -1.07e-4 (the torsion mode's
+/// stiffness across the width; the same in tests/study_table3.rs on every mesh). Bound 2e-4,
+/// the "0.02 %" of docs/model-format.md.
+const STRIP_PARITY: f64 = 2e-4;
 /// Static divergence of a rigid flat-plate section on the torsion spring of torsion 1 (closed
 /// form): the moment slope about mid-chord is K^2 A3 -> pi/2, so
 /// `U_d = omega_t sqrt(I / (1/2 rho B^2 pi/2))`, with `I = rho_s t B^3/12 = 1.3333e7 kg m` and
@@ -66,7 +71,9 @@ fn strip_parity_and_reference_line_do_not_move_flutter_or_divergence() {
         let (u, f) = (r.flutter.critical_wind_speed.unwrap(), r.flutter.critical_frequency_hz.unwrap());
         let d = r.flutter.divergence_wind_speed.unwrap();
         println!("{strips} strips: U_f {u:.3} m/s at {f:.5} Hz, U_d {d:.3} m/s (closed form {closed_form:.3})");
-        assert!((u / 111.93 - 1.0).abs() < STRIP_PARITY, "{strips} strips: U_f = {u}");
+        assert!((u / 111.93 - 1.0).abs() < INDEPENDENT_CODE, "{strips} strips: U_f = {u}");
+        let two = run_value(&seed(|v| v["mesh"]["strips"] = json!(2))).flutter.critical_wind_speed.unwrap();
+        assert!((u / two - 1.0).abs() < STRIP_PARITY, "{strips} strips: U_f = {u}, 2 strips {two}");
         assert!((u / 112.1 - 1.0).abs() < TWO_DOF && (f / 0.1067 - 1.0).abs() < TWO_DOF, "{strips} strips: {u} m/s at {f} Hz");
         assert!((d / closed_form - 1.0).abs() < DIVERGENCE_CLOSED_FORM, "{strips} strips: U_d = {d}");
         assert_eq!(r.flutter.critical_branch, Some(4), "{strips} strips: torsion 1 flutters");

@@ -1,24 +1,38 @@
 //! Regression guard (not a physics check): every preset's `run` JSON is compared with the output
-//! recorded in `tests/reference/presets/NAME.json`, numbers to a relative 1e-12.
+//! recorded in `tests/reference/presets/NAME.json`, each number to the precision its computation
+//! has (`EXACT`, `ITERATED` below).
 //!
 //! The physics of each preset is proven elsewhere against independent references (Table 1,
 //! closed forms, the 2-DOF section); this test only proves that a change meant to keep behaviour
-//! (a restructuring, a speed-up) kept it. 1e-12 leaves room for the last bits of a reordered sum
-//! and nothing more. A change that is meant to move results re-records the files with
-//! `STRIPFLUTTER_RECORD=1 cargo test --test regression_presets` and says why in its commit.
+//! (a restructuring, a speed-up) kept it. A change that is meant to move results re-records the
+//! files with `STRIPFLUTTER_RECORD=1 cargo test --test regression_presets` and says why in its
+//! commit.
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
 use serde_json::Value;
 
-/// Relative tolerance between a recorded and a recomputed number (reordered floating sums only).
-const SAME: f64 = 1e-12;
+/// Relative tolerance of a number computed directly: section properties (sums over strips),
+/// mesh sizes, counts. 1e-12 leaves room for the last bits of a reordered sum and nothing more.
+const EXACT: f64 = 1e-12;
+/// Relative tolerance of everything that comes out of an iteration. The flutter iteration
+/// (`flutter.*`: each branch's eigenvalue, frequency, damping and decrement, the critical speed
+/// and frequency, the refinement, the flutter mode, divergence) stops each point at a relative
+/// eigenvalue change of 1e-10 (`flutter::EIGEN_TOLERANCE`; 3e-10 estimated error when a
+/// factorisation is kept, `KEPT_TOLERANCE`); the natural modes of a deck or bridge (`modes.*`,
+/// and the closed-form `estimates.*` computed from them) come from shift-invert Lanczos stopped at
+/// a relative residual of 1e-10 (`linalg::lanczos`). A change that takes one iteration or restart
+/// more or less moves them by up to a few 1e-10, which 1e-8 forgives with a margin; a wrong
+/// number moves them by far more. (Near a double root a flutter point converges only to 1e-7,
+/// `NEAR_DEFECTIVE_TOLERANCE`: a change of its path there can show here, and is then re-recorded
+/// with the reason.)
+const ITERATED: f64 = 1e-8;
 /// Absolute difference below which two numbers are the same rounding noise: quantities that are
 /// zero to rounding (a phase of 5e-17 rad along a mode with no twist, the real part of the critical
 /// eigenvalue at the refined crossing, ~1e-14 1/s) change at this level when sums are reordered.
 /// It forgives nothing on a number that is not itself near zero (a 0.1 Hz frequency differing by
-/// 1e-15 is already within SAME).
+/// 1e-15 is already within EXACT).
 const NOISE: f64 = 1e-15;
 
 fn cli(args: &[&str], input: Option<&str>) -> String {
@@ -46,11 +60,18 @@ fn run_preset(name: &str) -> Value {
     v
 }
 
+/// `NAME.flutter...`, `NAME.modes...`, `NAME.estimates...`: a number that comes out of an
+/// iteration (see [`ITERATED`]).
+fn is_iterated(path: &str) -> bool {
+    path.split_once('.').is_some_and(|(_, rest)| ["flutter", "modes", "estimates"].iter().any(|k| rest.starts_with(k)))
+}
+
 fn compare(path: &str, recorded: &Value, now: &Value, diffs: &mut Vec<String>) {
     match (recorded, now) {
         (Value::Number(a), Value::Number(b)) => {
             let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            if (a - b).abs() > (SAME * a.abs().max(b.abs())).max(NOISE) {
+            let relative = if is_iterated(path) { ITERATED } else { EXACT };
+            if (a - b).abs() > (relative * a.abs().max(b.abs())).max(NOISE) {
                 diffs.push(format!("{path}: recorded {a:e}, now {b:e}"));
             }
         }
@@ -70,6 +91,14 @@ fn compare(path: &str, recorded: &Value, now: &Value, diffs: &mut Vec<String>) {
         (a, b) if a == b => {}
         (a, b) => diffs.push(format!("{path}: recorded {a}, now {b}")),
     }
+}
+
+#[test]
+fn iterated_numbers_are_the_flutter_results() {
+    assert!(is_iterated("seed-plate.flutter.branches[0].log_decrement[3]"));
+    assert!(is_iterated("kap-shui-mun.flutter.critical_wind_speed"));
+    assert!(is_iterated("seed-plate.modes[3].frequency_hz") && is_iterated("seed-plate.estimates.selberg"));
+    assert!(!is_iterated("box-girder.section_properties.mass") && !is_iterated("seed-plate.unknowns"));
 }
 
 #[test]

@@ -91,10 +91,12 @@ fn lumped_grid_reproduces_the_papers_convergence() {
 
 /// The self-excited forces follow the rigid-body motion of the cross-section (a width-weighted
 /// least-squares fit), not the slope of one nodal line, so the strip count changes U_f only as
-/// far as it changes the structure: 1 to 4 strips agree within 0.2% on every section count and
-/// both loads (issue 12; with the old single-line kinematics 1 and 3 strips were off by ~1%).
-/// The plate's modes barely distort the cross-section (L/B = 7.5), so more strips add little.
-const STRIP_PARITY: f64 = 0.002;
+/// far as it changes the structure: the torsion mode's stiffness across the width. Measured: 1, 3
+/// and 4 strips are +9.1e-5, -8.9e-5 and -1.07e-4 from 2 strips, the same in every cell (both
+/// loads, 4 to 20 sections: the structure's change, not the load's). Bound 2e-4, the "0.02 %"
+/// docs/model-format.md states (issue 12; with the old single-line kinematics 1 and 3 strips were
+/// off by ~1%).
+const STRIP_PARITY: f64 = 2e-4;
 
 #[test]
 fn strip_parity_does_not_move_the_critical_speed() {

@@ -39,9 +39,13 @@ function nativeMs(json) {
   return median(all);
 }
 // The notes' two-degree-of-freedom check of this plate (heave 1 and torsion 1 as a section, Jones'
-// C): 112.1 m/s, to 4 digits; the strip model on these meshes is within 0.02% of it.
-const TWO_DOF_SPEED = 112.1;
-const TWO_DOF = 0.002;
+// C), 112.1 m/s, unrounded as the section model computes it (the plate-section preset, recorded
+// by tests/regression_presets.rs: 112.1034 m/s). The strip model on these meshes is measured
+// 1.1e-4 (2x10) and 2.1e-4 (4x20) below it: the section takes Table 1's frequencies rounded to
+// 4 digits (+-2.4e-4 on the torsion's) and the strips spread by 1.1e-4 (docs/model-format.md,
+// "0.02 %"). Bound 3e-4.
+const TWO_DOF_SPEED = JSON.parse(readFileSync(path.join(root, 'tests', 'reference', 'presets', 'plate-section.json'), 'utf8')).flutter.critical_wind_speed;
+const TWO_DOF = 3e-4;
 // The same code compiled to wasm: only the last bits of libm's transcendental functions may differ
 // from the native build, which moves U_f by far less than this.
 const SAME_AS_NATIVE = 1e-9;

@@ -58,11 +58,18 @@ test('seed plate: modal table matches the paper (Table 1) and flutter is near 11
     assert.ok(row, `row ${shape} in ${JSON.stringify(rows)}`);
     assert.ok(Math.abs(Number(row[1]) / hz - 1) < 0.015, `${shape}: ${row[1]} Hz vs ${hz} Hz`);
   }
-  // Naderian et al. (2019) Sec. 6.1: coupled flutter near 113 m/s; the 2-DOF equivalent gives 112.1 m/s at 0.1067 Hz.
+  // Naderian et al. (2019) Sec. 6.1: coupled flutter near 113 m/s; the 2-DOF equivalent gives
+  // 112.1 m/s at 0.1067 Hz (notes Sec. 8), which tests/flutter_plate.rs checks natively. The
+  // page runs the same code compiled to wasm, so it must give the native result (recorded by
+  // tests/regression_presets.rs: 112.0916 m/s, 0.106714 Hz) up to the last bits of libm's
+  // functions, which move the converged critical point by far less than SAME_AS_NATIVE (the
+  // bench test holds the 2x10 runs to the same bound).
+  const SAME_AS_NATIVE = 1e-9;
+  const native = JSON.parse(readFileSync(new URL('../reference/presets/seed-plate.json', import.meta.url), 'utf8')).flutter;
   const u = await num(page, 'critical-wind-speed');
   const f = await num(page, 'critical-frequency');
-  assert.ok(Math.abs(u / 113 - 1) < 0.02, `U_F = ${u}`);
-  assert.ok(Math.abs(f / 0.1067 - 1) < 0.03, `f_F = ${f}`);
+  assertClose(u / native.critical_wind_speed, 1, SAME_AS_NATIVE, `U_F = ${u} against the native build`);
+  assertClose(f / native.critical_frequency_hz, 1, SAME_AS_NATIVE, `f_F = ${f} against the native build`);
   assert.match(await page.getByTestId('critical-branch').textContent(), /torsion 1/);
   for (const id of ['plot-log-decrement', 'plot-frequency', 'plot-flutter-mode', 'plot-mode-shape']) {
     assert.equal(await page.getByTestId(id).getAttribute('data-drawn'), 'true', id);
