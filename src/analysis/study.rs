@@ -632,7 +632,9 @@ pub fn study_csv(r: &StudyResult) -> String {
 pub const TABLE3_STRIPS: [usize; 4] = [1, 2, 3, 4];
 /// Section counts of the paper's Table 3.
 pub const TABLE3_SECTIONS: [usize; 5] = [4, 8, 12, 16, 20];
-/// The paper's Table 3 (notes Sec. 8): `[sections][strips - 1]` = (U_f [m/s], f_f [Hz]).
+/// The paper's Table 3 (notes Sec. 8): `[sections][strips - 1]` = (U_f [m/s], f_f [Hz]), printed by
+/// the `table3` subcommand beside its own grid. The tests check against their own copy
+/// (tests/reference/table3.json), not this one.
 pub const TABLE3_PAPER: [[(f64, f64); 4]; 5] = [
     [(102.3, 0.1071), (102.5, 0.1069), (102.6, 0.1069), (102.9, 0.1069)],
     [(110.1, 0.1060), (110.4, 0.1059), (111.4, 0.1059), (111.6, 0.1058)],
