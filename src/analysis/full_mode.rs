@@ -1,6 +1,13 @@
 //! Full-mode flutter of a deck: all unknowns, banded matrices, Rayleigh damping
 //! `C_s = a M + b K` with `a = 2 zeta w1 w2/(w1 + w2)`, `b = 2 zeta/(w1 + w2)` at the lowest heave
-//! and torsion modes (paper Eq. 21-22).
+//! and torsion modes (paper Eq. 21-22), which gives mode `i` the ratio
+//! `zeta_i = a / (2 w_i) + b w_i / 2`, `zeta` at both anchors.
+//!
+//! Fallback: without a symmetric heave or torsion mode among the computed modes, the anchor is
+//! the first or last followed mode ([`run_rayleigh`]); when both anchors are one frequency `w`,
+//! the coefficients are the limit of Eq. 21-22 as `w2 -> w1 = w`: `a = zeta w`, `b = zeta / w`,
+//! the ratio `zeta` at `w` and `zeta/2 (w/w_i + w_i/w)` (more) at every other mode. The run
+//! says so in a warning ([`rayleigh_warning`]).
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -82,6 +89,11 @@ impl Aeroelastic for FullSystem<'_> {
     fn reuse_factors(&self) -> bool {
         true
     }
+    /// The banded mass matrix on all unknowns (displacements and rotations weighted by their
+    /// inertia, so the MAC does not depend on their units).
+    fn mass_product(&self, x: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
+        self.deck.mass_band.mul_complex(x)
+    }
 }
 
 /// [`FullSystem`] at one wind speed and reduced frequency: its 3x3 aerodynamic matrices.
@@ -110,24 +122,26 @@ impl flutter::Pencil for FullPencil<'_> {
         s.subtract_loads((&self.damping, &self.stiffness), x, (&mut cx, &mut kx));
         [mx, cx, kx]
     }
-    fn factor(&self, lambda: Complex<f64>) -> Option<Box<dyn flutter::Factor>> {
+    fn factor(&self, lambda: Complex<f64>) -> std::result::Result<Box<dyn flutter::Factor>, flutter::Unfactored> {
         let s = self.system;
         let (a, b) = s.rayleigh;
         let mut p = crate::linalg::banded::ComplexBand::zeros(s.dim(), s.band, s.band);
         let one = Complex::new(1.0, 0.0);
+        // The band holds the structure's band and the load's reach (`FullSystem::new`), so these
+        // additions stay inside it.
         p.add_symmetric(&[(lambda * lambda + lambda * a, &s.deck.mass_band), (lambda * b + one, &s.deck.stiffness_band)])
-            .ok()?;
-        let mut inside = true;
+            .expect("P's band holds the structural band");
         s.load.entries(|i, j, alpha, beta, w| {
             let (c, k) = (self.damping[(alpha, beta)], self.stiffness[(alpha, beta)]);
             if c != 0.0 || k != 0.0 {
-                inside &= p.add(i, j, -(lambda * (w * c) + w * k)).is_ok();
+                p.add(i, j, -(lambda * (w * c) + w * k)).expect("P's band holds the load's reach");
             }
         });
-        if !inside {
-            return None;
+        match p.lu() {
+            Ok(lu) => Ok(Box::new(lu)),
+            Err(crate::linalg::banded::LuFailure::Singular { .. }) => Err(flutter::Unfactored::Singular),
+            Err(crate::linalg::banded::LuFailure::NonFinite { .. }) => Err(flutter::Unfactored::NonFinite),
         }
-        p.lu().ok().map(|lu| Box::new(lu) as Box<dyn flutter::Factor>)
     }
 }
 
@@ -136,33 +150,66 @@ impl flutter::Pencil for FullPencil<'_> {
 /// unknowns: the yardstick of `stripflutter bench` (a dense state-space eigen-solve) and dense
 /// references in tests. Costs `3 n^2` doubles; the sweep itself never forms these.
 pub fn full_mode_matrices(model: &Model, wind_speed: f64, reduced_frequency: f64) -> Result<Matrices> {
-    let s = structure(model, model.modes)?;
-    let kinematics = section_kinematics(model, &s.deck);
-    let load = SectionLoad::new(&s.deck, &kinematics, model.aero_load);
-    let rayleigh = match (first_of(&s.modes, ModeKind::Heave), first_of(&s.modes, ModeKind::Torsion)) {
-        (Some(h), Some(t)) => rayleigh_coefficients(model.damping_ratio, h.angular_frequency, t.angular_frequency),
-        _ => (0.0, 0.0),
-    };
-    let offset = kinematics.axis_offset(s.deck.width());
-    Ok(FullSystem::new(model, &s.deck, &load, offset, rayleigh).matrices(wind_speed, reduced_frequency))
+    let setup = deck_setup(model)?;
+    let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
+    let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
+    let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used);
+    let offset = setup.kinematics.axis_offset(setup.deck.width());
+    Ok(FullSystem::new(model, &setup.deck, &load, offset, rayleigh).matrices(wind_speed, reduced_frequency))
 }
 
-/// Rayleigh coefficients of a run: at the first symmetric heave and torsion modes among `modes`
-/// (the first and last chosen mode when there is none).
-pub(super) fn run_rayleigh(zeta: f64, modes: &[Mode], used: &[&Mode]) -> (f64, f64) {
+/// The anchor modes of a run's Rayleigh damping: the first symmetric heave and torsion modes
+/// among `modes`, or (fallback) the first and the last followed mode of `used`.
+fn rayleigh_anchors<'m>(modes: &'m [Mode], used: &[&'m Mode]) -> (&'m Mode, &'m Mode) {
     let heave = first_of(modes, ModeKind::Heave).unwrap_or(used[0]);
     let torsion = first_of(modes, ModeKind::Torsion).unwrap_or(used[used.len() - 1]);
+    (heave, torsion)
+}
+
+/// Rayleigh coefficients of a run, at [`rayleigh_anchors`].
+pub(super) fn run_rayleigh(zeta: f64, modes: &[Mode], used: &[&Mode]) -> (f64, f64) {
+    let (heave, torsion) = rayleigh_anchors(modes, used);
     rayleigh_coefficients(zeta, heave.angular_frequency, torsion.angular_frequency)
 }
 
-/// Rayleigh coefficients `(a, b)` of `C_s = a M + b K` for damping ratio `zeta` at the lowest
-/// heave and torsion angular frequencies `w1`, `w2` (Eq. 21-22); zero without damping or with `w1 = w2`.
-pub(super) fn rayleigh_coefficients(zeta: f64, w1: f64, w2: f64) -> (f64, f64) {
-    if zeta > 0.0 && (w1 - w2).abs() > 0.0 {
-        (2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2))
-    } else {
-        (0.0, 0.0)
+/// What the run says when its Rayleigh damping (ratio `zeta > 0`) falls back: an anchor that is
+/// not the first symmetric heave or torsion mode, and anchors at one frequency (module docs).
+pub(super) fn rayleigh_warning(zeta: f64, modes: &[Mode], used: &[&Mode]) -> Option<String> {
+    if !(zeta > 0.0) {
+        return None;
     }
+    let (heave, torsion) = rayleigh_anchors(modes, used);
+    let missing: Vec<&str> = [(ModeKind::Heave, "heave"), (ModeKind::Torsion, "torsion")]
+        .into_iter()
+        .filter(|(kind, _)| first_of(modes, *kind).is_none())
+        .map(|(_, word)| word)
+        .collect();
+    if missing.is_empty() {
+        return None;
+    }
+    let lacking = format!("the computed modes hold no symmetric {} mode", missing.join(" or "));
+    Some(if heave.angular_frequency == torsion.angular_frequency {
+        format!(
+            "Rayleigh damping: {lacking}, so both anchors are mode {} ({} Hz): C_s = a M + b K with a = zeta omega,              b = zeta / omega (the limit of Eq. 21-22 as the anchors meet), damping ratio {zeta} at that mode and              zeta/2 (omega/omega_i + omega_i/omega) at mode i",
+            heave.number,
+            short(heave.frequency_hz)
+        )
+    } else {
+        format!(
+            "Rayleigh damping: {lacking}, so its anchors are modes {} ({} Hz) and {} ({} Hz), the first and last              followed modes: damping ratio {zeta} at those two",
+            heave.number,
+            short(heave.frequency_hz),
+            torsion.number,
+            short(torsion.frequency_hz)
+        )
+    })
+}
+
+/// Rayleigh coefficients `(a, b)` of `C_s = a M + b K` for damping ratio `zeta` at the anchor
+/// angular frequencies `w1`, `w2` (Eq. 21-22). At `w1 = w2 = w` this is their limit, `a = zeta w`,
+/// `b = zeta / w`: ratio `zeta` at `w`.
+pub(super) fn rayleigh_coefficients(zeta: f64, w1: f64, w2: f64) -> (f64, f64) {
+    (2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2))
 }
 
 /// Relative size below which a column of the static aerodynamic stiffness counts as zero: the

@@ -139,8 +139,14 @@ pub struct FlutterResult {
     /// Whether the sweep was cancelled before the last wind speed.
     pub cancelled: bool,
     /// The eigenvalue lambda = mu + i omega [1/s] of the critical branch at U_f, as the sweep
-    /// converged it (mu is zero to the refinement tolerance).
+    /// converged it (mu is zero to the refinement tolerance), or as interpolated when
+    /// `critical_source` is `interpolated`.
     pub critical_eigenvalue: Option<ComplexValue>,
+    /// How U_f was found: `refined` (regula falsi to 1e-4 m/s, the point converged at U_f) or
+    /// `interpolated` (approximate: a refinement solve failed, so U_f, f_f and the eigenvalue are
+    /// interpolated linearly between the branch's converged points around the crossing; a
+    /// warning says where and why).
+    pub critical_source: Option<flutter::CriticalSource>,
 }
 
 /// A complex number for JSON: `re + i im`.
@@ -614,6 +620,9 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         }
     };
     let mut warnings = chosen_warnings.clone();
+    if model.analysis.method == Method::FullMode || model.analysis.damping == Some(crate::model::Damping::Rayleigh) {
+        warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used));
+    }
     warnings.extend(fallback);
     warnings.extend(sweep.warnings.iter().cloned());
     warnings.extend(table_coverage(model, &sweep, width));
@@ -706,6 +715,7 @@ fn flutter_result(sweep: &flutter::Sweep, divergence: Option<f64>, mode: Option<
         flutter_mode: mode,
         cancelled: sweep.cancelled,
         critical_eigenvalue: c.map(|c| ComplexValue { re: c.point.eigenvalue.re, im: c.point.eigenvalue.im }),
+        critical_source: c.map(|c| c.source),
     }
 }
 

@@ -332,9 +332,6 @@ pub fn no_flutter_reason(model: &Model, r: &RunResult) -> Option<String> {
             ws.from
         ));
     }
-    if r.warnings.iter().any(|w| w.contains("could not be refined")) {
-        return Some("the decrement changes sign but the crossing could not be refined".into());
-    }
     Some(format!("no flutter in range up to {} m/s", ws.to))
 }
 

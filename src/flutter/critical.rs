@@ -1,7 +1,15 @@
 //! The critical flutter speed: the lowest wind speed at which a branch's logarithmic decrement
-//! crosses zero, refined by the Illinois variant of regula falsi between the grid speeds that
-//! bracket the sign change.
-
+//! crosses zero, refined by the Illinois variant of regula falsi between the branch's converged
+//! points that bracket the sign change.
+//!
+//! A crossing is never dropped. The bracket is a pair of consecutive *converged* points of the
+//! branch, so a sign change across wind speeds where the branch had no converged point is still
+//! seen. Each solve of the refinement must stay on the branch (mass-weighted MAC of at least
+//! [`CONTINUITY_MAC`] with the bracket end it starts from); where one fails, the crossing is the
+//! zero of the decrement interpolated linearly between the converged ends of the bracket reached
+//! so far, with the eigenvalue interpolated linearly there ([`CriticalSource::Interpolated`],
+//! and a warning). The frequency at U_F is that of the point converged at U_F, or (if that one
+//! solve fails) interpolated between the two ends of the final bracket, never an end's own.
 
 use super::point::*;
 use super::sweep::*;
@@ -16,28 +24,43 @@ pub(super) fn find_critical(
 ) -> Option<Critical> {
     let mut best: Option<Critical> = None;
     for (bi, b) in branches.iter().enumerate() {
-        for k in 0..b.points.len().saturating_sub(1) {
-            let (Some(pa), Some(pb)) = (&b.points[k], &b.points[k + 1]) else { continue };
-            let (da, db) = (pa.log_decrement(), pb.log_decrement());
-            if !(da > 0.0 && db <= 0.0) {
+        let converged: Vec<(usize, &Point)> =
+            b.points.iter().enumerate().filter_map(|(k, p)| p.as_ref().map(|p| (k, p))).collect();
+        for pair in converged.windows(2) {
+            let ((ka, pa), (kb, pb)) = (pair[0], pair[1]);
+            if !(pa.log_decrement() > 0.0 && pb.log_decrement() <= 0.0) {
                 continue;
             }
-            if best.as_ref().is_some_and(|c| c.wind_speed <= speeds[k]) {
+            if best.as_ref().is_some_and(|c| c.wind_speed <= speeds[ka]) {
                 break;
             }
-            match refine(system, speeds[k], pa, speeds[k + 1], pb, &mut shifts[bi]) {
-                Some((u, point, refinement)) => {
-                    if best.as_ref().is_none_or(|c| u < c.wind_speed) {
-                        best = Some(Critical { wind_speed: u, branch: bi, point, refinement });
-                    }
-                }
-                None => warnings.push(format!(
-                    "branch of mode {}: the decrement changes sign between {} and {} m/s but the \
-                     crossing could not be refined",
+            let (ua, ub) = (speeds[ka], speeds[kb]);
+            if kb > ka + 1 {
+                warnings.push(format!(
+                    "branch of mode {}: its decrement changes sign between its converged points at U = {ua} and {ub} m/s, \
+                     across {} wind speed(s) without a converged point; the crossing is sought between them",
                     b.mode,
-                    speeds[k],
-                    speeds[k + 1]
-                )),
+                    kb - ka - 1
+                ));
+            }
+            let crossing = refine(system, ua, pa, ub, pb, &mut shifts[bi]);
+            if let Some((at, reason)) = &crossing.failed {
+                warnings.push(format!(
+                    "branch of mode {}: the decrement changes sign between U = {ua} and {ub} m/s, but the refinement \
+                     failed at U = {at:.4} m/s ({reason}); U_F = {:.3} m/s and its frequency are interpolated linearly \
+                     between the converged points {:.4} and {:.4} m/s (approximate: critical_source = \"interpolated\")",
+                    b.mode, crossing.wind_speed, crossing.bracket.0, crossing.bracket.1
+                ));
+            }
+            if best.as_ref().is_none_or(|c| crossing.wind_speed < c.wind_speed) {
+                let source = if crossing.failed.is_some() { CriticalSource::Interpolated } else { CriticalSource::Refined };
+                best = Some(Critical {
+                    wind_speed: crossing.wind_speed,
+                    branch: bi,
+                    point: crossing.point,
+                    refinement: crossing.tried,
+                    source,
+                });
             }
             break;
         }
@@ -45,19 +68,28 @@ pub(super) fn find_critical(
     best
 }
 
-/// Illinois regula falsi on delta(U) between a bracketing pair of converged points.
-fn refine(
-    system: &dyn Aeroelastic,
-    ua: f64,
-    pa: &Point,
-    ub: f64,
-    pb: &Point,
-    shift: &mut Shift,
-) -> Option<(f64, Point, Vec<f64>)> {
+/// What [`refine`] found.
+struct Crossing {
+    /// U_F [m/s].
+    wind_speed: f64,
+    /// The point at U_F (converged or interpolated).
+    point: Point,
+    /// Wind speeds tried [m/s].
+    tried: Vec<f64>,
+    /// The final bracket [m/s].
+    bracket: (f64, f64),
+    /// Where and why a refinement solve failed, if one did.
+    failed: Option<(f64, String)>,
+}
+
+/// Illinois regula falsi on delta(U) between a bracketing pair of converged points; stops at
+/// the first failed solve with the bracket reached so far.
+fn refine(system: &dyn Aeroelastic, ua: f64, pa: &Point, ub: f64, pb: &Point, shift: &mut Shift) -> Crossing {
     let (mut a, mut fa, mut sa) = (ua, pa.log_decrement(), pa.clone());
     let (mut b, mut fb, mut sb) = (ub, pb.log_decrement(), pb.clone());
     let mut tried = Vec::new();
     let mut side = 0i8;
+    let mut failed = None;
     for _ in 0..100 {
         if (b - a).abs() <= SPEED_TOLERANCE {
             break;
@@ -71,7 +103,13 @@ fn refine(
         let t = (c - a) / (b - a);
         let guess = sa.eigenvalue * (1.0 - t) + sb.eigenvalue * t;
         let from = if t < 0.5 { &sa.vector } else { &sb.vector };
-        let pc = solve_point_with(system, c, guess, from, shift).ok()?;
+        let pc = match on_branch(system, c, guess, from, shift) {
+            Ok(p) => p,
+            Err(reason) => {
+                failed = Some((c, reason));
+                break;
+            }
+        };
         let fc = pc.log_decrement();
         if fc > 0.0 {
             a = c;
@@ -91,8 +129,35 @@ fn refine(
             side = 1;
         }
     }
-    // The end nearer to delta = 0, by linear interpolation of the decrement.
+    // The zero of the decrement interpolated linearly in the bracket (Illinois' weighted ends).
     let u = if (fb - fa).abs() > 0.0 { a - fa * (b - a) / (fb - fa) } else { 0.5 * (a + b) };
-    let point = solve_point_with(system, u, sb.eigenvalue, &sb.vector, shift).ok().unwrap_or(sb);
-    Some((u, point, tried))
+    let t = (u - a) / (b - a);
+    let interpolated = Point {
+        eigenvalue: sa.eigenvalue * (1.0 - t) + sb.eigenvalue * t,
+        vector: if t < 0.5 { sa.vector.clone() } else { sb.vector.clone() },
+        iterations: 0,
+    };
+    let point = if failed.is_some() {
+        interpolated
+    } else {
+        on_branch(system, u, interpolated.eigenvalue, &interpolated.vector, shift).unwrap_or(interpolated)
+    };
+    Crossing { wind_speed: u, point, tried, bracket: (a, b), failed }
+}
+
+/// The branch's point at `u` from `guess` and the vector `from`, or why there is none: the
+/// solve failed, or found a root whose mass-weighted MAC with `from` is below [`CONTINUITY_MAC`].
+fn on_branch(
+    system: &dyn Aeroelastic,
+    u: f64,
+    guess: Complex<f64>,
+    from: &DVector<Complex<f64>>,
+    shift: &mut Shift,
+) -> Result<Point, String> {
+    let p = solve_point_with(system, u, guess, from, shift).map_err(|f| f.reason())?;
+    let m = mac(system, &p.vector, from);
+    if m < CONTINUITY_MAC {
+        return Err(format!("its root there has a mass-weighted MAC of {m:.3} with the branch, below {CONTINUITY_MAC}"));
+    }
+    Ok(p)
 }

@@ -46,9 +46,16 @@
 //! as above, unchanged. All matrix work goes through [`Pencil`], so the modal and section systems
 //! use dense matrices and the full-mode system banded ones.
 //!
+//! A point is accepted as converged only when its relative residual
+//! `|P(lambda) z| / (|lambda|^2 |M z| + |lambda| |C z| + |K z|)` is at most
+//! [`RESIDUAL_TOLERANCE`]; a non-finite matrix, solve or update is a failure of that point
+//! ([`PointFailure`]), never an eigenvalue.
+//!
 //! Logarithmic decrement `delta = -2 pi mu / omega`, damping ratio `zeta = -mu / |lambda|`.
 //! Flutter: the lowest `U` with `delta = 0` on some branch, refined by the Illinois variant of
-//! regula falsi between the two grid speeds that bracket the sign change.
+//! regula falsi between the two converged points of the branch that bracket the sign change
+//! (across wind speeds without a converged point, if need be); where the refinement fails, the
+//! crossing interpolated linearly between them, marked as such ([`CriticalSource`]).
 
 pub mod critical;
 pub mod divergence;
@@ -57,9 +64,11 @@ pub mod point;
 pub mod sweep;
 
 pub use divergence::divergence_speed;
-pub use pencil::{DensePencil, Factor, Pencil};
-pub use point::{mac, solve_point, solve_point_with, BranchStart, Point, PointFailure, Shift, LOST_FREQUENCY};
-pub use sweep::{sweep, wind_speeds, Branch, Critical, Sweep};
+pub use pencil::{DensePencil, Factor, Pencil, Unfactored};
+pub use point::{
+    mac, residual, solve_point, solve_point_with, BranchStart, Point, PointFailure, Shift, LOST_FREQUENCY, RESIDUAL_TOLERANCE,
+};
+pub use sweep::{sweep, wind_speeds, Branch, Critical, CriticalSource, Sweep};
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -151,6 +160,12 @@ pub trait Aeroelastic {
         let [_, c, k] = self.pencil(wind_speed, reduced_frequency + h).products(x);
         let scale = Complex::new(1.0 / h, 0.0);
         [(c - &products[1]) * scale, (k - &products[2]) * scale]
+    }
+    /// `M x`, for the mass-weighted MAC ([`mac`]). Default: `M` of [`Aeroelastic::matrices`] at
+    /// `U = 1` m/s, `K = 1` (the mass matrix depends on neither).
+    fn mass_product(&self, x: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
+        let [mx, _, _] = DensePencil(self.matrices(1.0, 1.0)).products(x);
+        mx
     }
     /// Whether to keep factorisations of `P` across steps (residual inverse iteration) rather than
     /// refactor on every step (Ruhe). Worth it when a factorisation costs much more than a solve.

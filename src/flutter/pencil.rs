@@ -9,8 +9,17 @@ use super::Matrices;
 pub trait Pencil {
     /// `(M x, C x, K x)`.
     fn products(&self, x: &DVector<Complex<f64>>) -> [DVector<Complex<f64>>; 3];
-    /// Factorisation of `P(lambda)`; `None` when it is singular to working precision.
-    fn factor(&self, lambda: Complex<f64>) -> Option<Box<dyn Factor>>;
+    /// Factorisation of `P(lambda)`, or why there is none.
+    fn factor(&self, lambda: Complex<f64>) -> Result<Box<dyn Factor>, Unfactored>;
+}
+
+/// Why `P(lambda)` has no factorisation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unfactored {
+    /// Singular to working precision: `lambda` is (to rounding) an eigenvalue.
+    Singular,
+    /// The matrix held a NaN or an infinity: the evaluation is broken, not an eigenvalue.
+    NonFinite,
 }
 
 /// A factorisation of `P(sigma)`.
@@ -39,9 +48,13 @@ impl Pencil for DensePencil {
         let m = &self.0;
         [real_times_complex(&m.mass, x), real_times_complex(&m.damping, x), real_times_complex(&m.stiffness, x)]
     }
-    fn factor(&self, lambda: Complex<f64>) -> Option<Box<dyn Factor>> {
-        let lu = quadratic(&self.0, lambda).lu();
-        lu.is_invertible().then(|| Box::new(DenseFactor(lu)) as Box<dyn Factor>)
+    fn factor(&self, lambda: Complex<f64>) -> Result<Box<dyn Factor>, Unfactored> {
+        let p = quadratic(&self.0, lambda);
+        if !p.iter().all(|c| c.re.is_finite() && c.im.is_finite()) {
+            return Err(Unfactored::NonFinite);
+        }
+        let lu = p.lu();
+        if lu.is_invertible() { Ok(Box::new(DenseFactor(lu))) } else { Err(Unfactored::Singular) }
     }
 }
 

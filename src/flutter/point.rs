@@ -4,7 +4,7 @@
 
 use nalgebra::{Complex, DVector};
 
-use super::pencil::{Factor, Pencil};
+use super::pencil::{Factor, Pencil, Unfactored};
 use super::*;
 
 /// A kept factorisation of `P(sigma)`.
@@ -72,8 +72,12 @@ pub enum PointFailure {
     NotConverged,
     /// The frequency went to zero or negative: the branch became non-oscillatory.
     LostFrequency,
-    /// A matrix or vector became non-finite.
-    NonFinite,
+    /// A matrix or vector became non-finite; names which.
+    NonFinite(&'static str),
+    /// The iteration settled on an eigenvalue estimate whose relative residual
+    /// `|P(lambda) z| / (|lambda|^2 |M z| + |lambda| |C z| + |K z|)` (the value held) is above
+    /// [`RESIDUAL_TOLERANCE`]: not an eigenpair.
+    Residual(f64),
 }
 
 /// Where a branch stands during a sweep.
@@ -83,21 +87,42 @@ pub(super) enum State {
     Fresh,
     /// Last converged point, and the eigenvalue one step before it for extrapolation.
     Tracking { wind_speed: f64, point: Point, previous: Vec<(f64, Point)> },
-    /// The branch became non-oscillatory; nothing more to follow.
-    Ended,
+    /// The branch has lost its root (it turned non-oscillatory, or its iteration found a root not
+    /// continuous with it): its last own point, at `wind_speed` (the natural mode, at NaN, when it
+    /// never had one). At each later wind speed it is sought again from that point, and it
+    /// resumes where the root found has a mass-weighted MAC of at least [`CONTINUITY_MAC`] with it.
+    Lost { wind_speed: f64, point: Point },
 }
 
 /// Frequency below which, relative to |lambda|, a root counts as real (non-oscillatory):
-/// the decrement -2 pi mu / omega would be meaningless, so the branch ends there.
+/// the decrement -2 pi mu / omega would be meaningless, so the branch is lost there.
 pub const LOST_FREQUENCY: f64 = 1e-6;
+
+/// Relative residual `|P(lambda) z| / (|lambda|^2 |M z| + |lambda| |C z| + |K z|)` (unit `z`)
+/// above which a converged iteration is refused: a normwise backward error (Tisseur, Linear
+/// Algebra Appl. 309 (2000) 339-361) with `|M z|` for `|M| |z|` etc., so never smaller than
+/// Tisseur's. Converged points have residuals of the eigenvalue's and vector's last corrections:
+/// [`VECTOR_TOLERANCE`] (1e-8) for the vector and [`NEAR_DEFECTIVE_TOLERANCE`] (1e-7) for the
+/// eigenvalue at worst, measured at most 3e-8 over the presets (docs/robustness.md); a point
+/// that is no eigenpair has a residual of order 1. 1e-6 lies between, with a margin of 30.
+pub const RESIDUAL_TOLERANCE: f64 = 1e-6;
+
+/// Relative move of `lambda` when `P(lambda)` is singular to working precision (`lambda` is an
+/// eigenvalue to rounding, but `z` need not be its vector): the next step factors `P` there,
+/// nearly singular, and one inverse iteration gives the eigenvector. Far above rounding (1e-16)
+/// so that the factorisation exists, far below [`EIGEN_TOLERANCE`] so that the eigenvalue is kept.
+const SINGULAR_NUDGE: f64 = 1e-13;
 
 impl PointFailure {
     /// The failure in words.
-    pub fn reason(&self) -> &'static str {
+    pub fn reason(&self) -> String {
         match self {
-            PointFailure::NotConverged => "frequency iteration did not converge",
-            PointFailure::LostFrequency => "the frequency went to zero",
-            PointFailure::NonFinite => "non-finite numbers",
+            PointFailure::NotConverged => format!("frequency iteration did not converge in {MAX_ITERATIONS} steps"),
+            PointFailure::LostFrequency => "the frequency went to zero".into(),
+            PointFailure::NonFinite(what) => format!("non-finite numbers in {what}"),
+            PointFailure::Residual(r) => {
+                format!("the iteration settled with relative residual {r:.1e} (above {RESIDUAL_TOLERANCE:.0e}): no eigenpair")
+            }
         }
     }
 }
@@ -123,7 +148,7 @@ pub fn solve_point_with(
 ) -> Result<Point, PointFailure> {
     let reuse = system.reuse_factors();
     let mut lambda = estimate;
-    let mut z = normalised(start).ok_or(PointFailure::NonFinite)?;
+    let mut z = normalised(start).ok_or(PointFailure::NonFinite("the starting vector"))?;
     let mut refactor = !reuse;
     let mut last_correction = f64::INFINITY;
     for iteration in 1..=MAX_ITERATIONS {
@@ -134,6 +159,9 @@ pub fn solve_point_with(
         let k = system.width() * lambda.im / wind_speed;
         let pencil = system.pencil(wind_speed, k);
         let products = pencil.products(&z);
+        if !products.iter().all(|v| finite(v)) {
+            return Err(PointFailure::NonFinite("the matrices M, C, K at this wind speed and frequency"));
+        }
         let far = shift.factor.as_ref().is_none_or(|kept| (lambda - kept.sigma).norm() > RESHIFT * lambda.norm());
         let step = if refactor || far {
             ruhe_step(pencil.as_ref(), lambda, &z, &products, reuse, shift)?
@@ -148,18 +176,28 @@ pub fn solve_point_with(
             }
         };
         let Step::Moved { lambda: next, vector, correction } = step else {
-            // P(lambda) singular to working precision: lambda is an eigenvalue.
-            return Ok(Point { eigenvalue: lambda, vector: z, iterations: iteration });
+            // P(lambda) singular to working precision: lambda is an eigenvalue to rounding but z
+            // need not be its vector; factor beside it (a fresh Ruhe step) to find the vector.
+            lambda *= 1.0 + SINGULAR_NUDGE;
+            refactor = true;
+            continue;
         };
         z = vector;
         let change = (next - lambda).norm() / next.norm();
         lambda = if next.im < 0.0 { next.conj() } else { next };
         if !change.is_finite() {
-            return Err(PointFailure::NonFinite);
+            return Err(PointFailure::NonFinite("the eigenvalue update"));
         }
         if converged(change, correction, last_correction, reuse, iteration) {
             if lost_frequency(lambda) {
                 return Err(PointFailure::LostFrequency);
+            }
+            let r = residual(system, wind_speed, lambda, &z);
+            if !r.is_finite() {
+                return Err(PointFailure::NonFinite("the residual P(lambda) z"));
+            }
+            if r > RESIDUAL_TOLERANCE {
+                return Err(PointFailure::Residual(r));
             }
             return Ok(Point { eigenvalue: lambda, vector: z, iterations: iteration });
         }
@@ -167,6 +205,20 @@ pub fn solve_point_with(
         last_correction = correction;
     }
     Err(PointFailure::NotConverged)
+}
+
+/// The relative residual of [`RESIDUAL_TOLERANCE`] of the unit `z` and `lambda` at wind speed `U`,
+/// with the matrices at `K = B Im(lambda) / U`.
+pub fn residual(system: &dyn Aeroelastic, wind_speed: f64, lambda: Complex<f64>, z: &DVector<Complex<f64>>) -> f64 {
+    let k = system.width() * lambda.im / wind_speed;
+    let [mz, cz, kz] = system.pencil(wind_speed, k).products(z);
+    let r = &mz * (lambda * lambda) + &cz * lambda + &kz;
+    let scale = lambda.norm_sqr() * mz.norm() + lambda.norm() * cz.norm() + kz.norm();
+    r.norm() / (scale * z.norm())
+}
+
+fn finite(v: &DVector<Complex<f64>>) -> bool {
+    v.iter().all(|c| c.re.is_finite() && c.im.is_finite())
 }
 
 /// Whether `lambda` has (relatively) no frequency left: the branch is non-oscillatory.
@@ -177,7 +229,7 @@ fn lost_frequency(lambda: Complex<f64>) -> bool {
 
 /// The outcome of one iteration step.
 enum Step {
-    /// `P(lambda)` is singular to working precision: `lambda` is an eigenvalue.
+    /// `P(lambda)` is singular to working precision: `lambda` is an eigenvalue to rounding.
     Exact,
     /// The next eigenvalue and (unit) eigenvector estimates, and the size of the vector
     /// correction (infinite after a fresh factorisation).
@@ -198,18 +250,22 @@ fn ruhe_step(
     let dz = mz * (lambda * 2.0) + cz;
     shift.factorisations += 1;
     shift.factor = None;
-    let Some(factor) = pencil.factor(lambda) else { return Ok(Step::Exact) };
-    let Some(y) = factor.solve(&dz) else { return Ok(Step::Exact) };
+    let factor = match pencil.factor(lambda) {
+        Ok(factor) => factor,
+        Err(Unfactored::Singular) => return Ok(Step::Exact),
+        Err(Unfactored::NonFinite) => return Err(PointFailure::NonFinite("P(lambda)")),
+    };
+    let y = factor.solve(&dz).ok_or(PointFailure::NonFinite("the solve P(lambda) y = P'(lambda) z"))?;
     let zy = z.dotc(&y);
-    if zy.norm() == 0.0 || !zy.re.is_finite() {
-        return Err(PointFailure::NonFinite);
+    if zy.norm() == 0.0 || !(zy.re.is_finite() && zy.im.is_finite()) {
+        return Err(PointFailure::NonFinite("the eigenvalue update z^H y"));
     }
     if reuse {
         if let Some(left) = factor.solve_adjoint(z) {
             shift.factor = Some(Kept { sigma: lambda, factor, left });
         }
     }
-    let vector = normalised(&y).ok_or(PointFailure::NonFinite)?;
+    let vector = normalised(&y).ok_or(PointFailure::NonFinite("the new eigenvector"))?;
     Ok(Step::Moved { lambda: lambda - Complex::new(1.0, 0.0) / zy, vector, correction: f64::INFINITY })
 }
 
@@ -243,7 +299,7 @@ fn kept_step(
         return Ok(None);
     };
     let correction = step.norm();
-    let vector = normalised(&(z - step)).ok_or(PointFailure::NonFinite)?;
+    let vector = normalised(&(z - step)).ok_or(PointFailure::NonFinite("the new eigenvector"))?;
     Ok(Some(Step::Moved { lambda: lambda + delta, vector, correction }))
 }
 
@@ -309,12 +365,16 @@ pub(super) fn aligned(a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> D
     }
 }
 
-/// Modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2) of two complex vectors, in [0, 1].
-pub fn mac(a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> f64 {
-    let ab = a.dotc(b).norm_sqr();
-    let d = a.norm_squared() * b.norm_squared();
-    if d > 0.0 {
-        ab / d
+/// Mass-weighted modal assurance criterion `|a^H M b|^2 / ((a^H M a) (b^H M b))` of two complex
+/// vectors of `system`, in [0, 1] (Allemang, Sound Vib. 37 (2003) 14-23, with `M` as the
+/// weighting): unlike the plain `|a^H b|^2 / (|a|^2 |b|^2)` it does not depend on the units of
+/// the coordinates (metres against radians in full-mode and section systems).
+pub fn mac(system: &dyn Aeroelastic, a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> f64 {
+    let (ma, mb) = (system.mass_product(a), system.mass_product(b));
+    let ab = a.dotc(&mb).norm_sqr();
+    let d = a.dotc(&ma).re * b.dotc(&mb).re;
+    if d > 0.0 && ab.is_finite() {
+        (ab / d).min(1.0)
     } else {
         0.0
     }

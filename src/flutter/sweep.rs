@@ -3,9 +3,12 @@
 //!
 //! A branch keeps its identity: after wind speeds without a converged point it may resume only
 //! where its continuity is certain, and when two branches land on the same root the one that
-//! jumped (resumed after a gap, or less correlated with its own previous point) ends there. So a
+//! jumped (resumed after a gap, or less correlated with its own previous point) loses it. So a
 //! root carries one branch's name, and the critical branch is the one whose own continuation
-//! crosses zero.
+//! crosses zero. A branch that has lost its root (it turned non-oscillatory, or found a root not
+//! continuous with it) is sought again at every later wind speed from its last own point, and
+//! resumes where the root found has a mass-weighted MAC of at least [`CONTINUITY_MAC`] with that
+//! point (and is no other branch's root): a branch briefly lost that later flutters is seen.
 
 use nalgebra::{Complex, DVector};
 
@@ -31,10 +34,26 @@ pub struct Critical {
     pub wind_speed: f64,
     /// Index of the branch that flutters.
     pub branch: usize,
-    /// The converged point at U_f.
+    /// The point at U_f: converged there, or (see `source`) interpolated.
     pub point: Point,
     /// Wind speeds tried by the root finder [m/s], in order.
     pub refinement: Vec<f64>,
+    /// How U_f and the point were found.
+    pub source: CriticalSource,
+}
+
+/// How the critical point was found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CriticalSource {
+    /// Regula falsi to [`SPEED_TOLERANCE`], the point converged at U_f (or, if that one solve
+    /// failed, interpolated between the two converged ends of the final bracket, at most
+    /// [`SPEED_TOLERANCE`] apart).
+    Refined,
+    /// Approximate: a solve of the refinement failed, so U_f is the zero of the decrement
+    /// interpolated linearly between the converged points of the last bracket, and the
+    /// eigenvalue (frequency) is interpolated linearly there.
+    Interpolated,
 }
 
 /// Result of a sweep.
@@ -77,10 +96,25 @@ struct Track {
     failures: Vec<(f64, PointFailure)>,
     /// Wind speeds where continuity stayed uncertain after [`MAX_HALVINGS`] halvings.
     uncertain: Vec<f64>,
-    /// Why the branch was ended although its iteration still converged: its last own point's wind
-    /// speed, and what it found instead.
-    lost: Option<(f64, String)>,
+    /// Each time the branch lost its root.
+    losses: Vec<Loss>,
     shift: Shift,
+}
+
+/// One loss of a branch's root: after its own point at `since` [m/s] (NaN: it never had one), for
+/// `reason`, and the wind speed where it was found again, if it was.
+struct Loss {
+    since: f64,
+    reason: LossReason,
+    found: Option<f64>,
+}
+
+/// Why a branch lost its root.
+enum LossReason {
+    /// Its iteration lost the frequency at this wind speed [m/s]: two roots met on the real axis.
+    NonOscillatory(f64),
+    /// Its iteration found another root (in words).
+    Jumped(String),
 }
 
 impl Track {
@@ -90,7 +124,7 @@ impl Track {
             state: State::Fresh,
             failures: Vec::new(),
             uncertain: Vec::new(),
-            lost: None,
+            losses: Vec::new(),
             shift: Shift::default(),
         }
     }
@@ -98,8 +132,9 @@ impl Track {
     /// Solve the branch at wind speed `u` from where it stands and record the point (or `None`).
     fn advance(&mut self, system: &dyn Aeroelastic, start: &BranchStart, u: f64) {
         let result = match &self.state {
-            State::Ended => {
-                self.branch.points.push(None);
+            State::Lost { wind_speed, point } => {
+                let (since, last) = (*wind_speed, point.clone());
+                self.seek(system, since, last, u);
                 return;
             }
             State::Fresh => {
@@ -116,8 +151,7 @@ impl Track {
         let resumed = matches!(self.branch.points.last(), Some(None));
         match result {
             Ok((_, true)) if resumed => {
-                let since = self.last_own_speed();
-                self.end(since, "its iteration then found a root not continuous with it".into());
+                self.lose_current(LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found a root not continuous with it")));
                 self.branch.points.push(None);
             }
             Ok((point, unsure)) => {
@@ -139,8 +173,17 @@ impl Track {
             Err(failure) => {
                 if failure == PointFailure::LostFrequency {
                     // Two complex roots met on the real axis: the branch is overdamped (or
-                    // divergent) from here on and has no frequency or decrement to follow.
-                    self.state = State::Ended;
+                    // divergent) here and has no frequency or decrement; it is sought again at
+                    // the next wind speeds, from its last own point (its natural mode if none).
+                    if matches!(self.state, State::Fresh) {
+                        let point = Point {
+                            eigenvalue: Complex::new(0.0, start.angular_frequency.max(f64::MIN_POSITIVE)),
+                            vector: start.vector.map(|v| Complex::new(v, 0.0)),
+                            iterations: 0,
+                        };
+                        self.state = State::Tracking { wind_speed: f64::NAN, point, previous: Vec::new() };
+                    }
+                    self.lose_current(LossReason::NonOscillatory(u));
                 }
                 self.failures.push((u, failure));
                 self.branch.points.push(None);
@@ -148,40 +191,57 @@ impl Track {
         }
     }
 
-    /// The wind speed of the branch's latest point.
-    fn last_own_speed(&self) -> f64 {
-        match &self.state {
-            State::Tracking { wind_speed, .. } => *wind_speed,
-            _ => f64::NAN,
+    /// Seek the lost branch at `u` from its last own point `last` (at `since`): one solve from
+    /// it, accepted when the root found has a frequency and a mass-weighted MAC of at least
+    /// [`CONTINUITY_MAC`] with `last`. The found point is a resumption after a gap, so it ranks
+    /// below any continuous branch in [`resolve_merges`] and never takes another branch's root.
+    fn seek(&mut self, system: &dyn Aeroelastic, since: f64, last: Point, u: f64) {
+        let found = solve_point_with(system, u, last.eigenvalue, &last.vector, &mut self.shift)
+            .ok()
+            .filter(|p| mac(system, &p.vector, &last.vector) >= CONTINUITY_MAC);
+        let Some(point) = found else {
+            self.branch.points.push(None);
+            return;
+        };
+        if let Some(loss) = self.losses.last_mut() {
+            loss.found = Some(u);
         }
+        let previous = if since.is_finite() { vec![(since, last)] } else { Vec::new() };
+        self.state = State::Tracking { wind_speed: u, point: point.clone(), previous };
+        self.branch.points.push(Some(point));
     }
 
     /// How well the latest point continues the one before it: its MAC with it, less 1 when the
     /// branch resumed after a gap (so that any continuous branch ranks above it); `None` without
     /// two points.
-    fn continuity(&self) -> Option<f64> {
+    fn continuity(&self, system: &dyn Aeroelastic) -> Option<f64> {
         let State::Tracking { point, previous, .. } = &self.state else { return None };
         let (_, before) = previous.last()?;
         let resumed = matches!(self.branch.points.iter().rev().nth(1), Some(None));
-        let m = mac(&point.vector, &before.vector);
+        let m = mac(system, &point.vector, &before.vector);
         Some(if resumed { m - 1.0 } else { m })
     }
 
-    /// Drop the latest point (it is another branch's root) and end the branch at the point before.
-    fn lose_last(&mut self, reason: String) {
-        let since = match &self.state {
-            State::Tracking { previous, .. } => previous.last().map_or(f64::NAN, |p| p.0),
-            _ => f64::NAN,
-        };
+    /// Drop the latest point, at `u` (it is another branch's root): the branch has lost its root
+    /// after the point before (or, if it was just found again at `u`, is still lost).
+    fn lose_last(&mut self, u: f64, reason: LossReason) {
+        let State::Tracking { previous, .. } = &self.state else { return };
+        let Some((since, before)) = previous.last().cloned() else { return };
         self.branch.points.pop();
         self.branch.points.push(None);
-        self.end(since, reason);
+        self.state = State::Lost { wind_speed: since, point: before };
+        match self.losses.last_mut() {
+            Some(loss) if loss.found == Some(u) => loss.found = None,
+            _ => self.losses.push(Loss { since, reason, found: None }),
+        }
     }
 
-    /// End the branch: it has no point of its own beyond `since` [m/s], for `reason`.
-    fn end(&mut self, since: f64, reason: String) {
-        self.state = State::Ended;
-        self.lost = Some((since, reason));
+    /// The branch has lost its root after its current point, for `reason`.
+    fn lose_current(&mut self, reason: LossReason) {
+        let State::Tracking { wind_speed, point, .. } = &self.state else { return };
+        let (since, point) = (*wind_speed, point.clone());
+        self.state = State::Lost { wind_speed: since, point };
+        self.losses.push(Loss { since, reason, found: None });
     }
 
     /// What went wrong on this branch, in words: where it turned non-oscillatory, where it had no
@@ -189,16 +249,25 @@ impl Track {
     fn warnings(&self) -> Vec<String> {
         let mode = self.branch.mode;
         let mut out = Vec::new();
-        if let Some((since, reason)) = &self.lost {
-            out.push(format!(
-                "branch of mode {mode} ends after U = {since:.3} m/s: {reason}, so it is not followed further"
-            ));
-        }
-        for (u, _) in self.failures.iter().filter(|(_, f)| *f == PointFailure::LostFrequency) {
-            out.push(format!(
-                "branch of mode {mode} becomes non-oscillatory (overdamped or divergent) at U = {u:.3} m/s; \
-                 it has no frequency or decrement beyond"
-            ));
+        for loss in &self.losses {
+            let again = match loss.found {
+                Some(f) => format!(
+                    "it is found again at U = {f:.3} m/s (mass-weighted MAC with its last own point at least {CONTINUITY_MAC})"
+                ),
+                None => "it was sought at every later wind speed and not found again".into(),
+            };
+            out.push(match &loss.reason {
+                LossReason::NonOscillatory(u) => format!(
+                    "branch of mode {mode} becomes non-oscillatory (overdamped or divergent) at U = {u:.3} m/s, with no \
+                     frequency or decrement there; {again}"
+                ),
+                LossReason::Jumped(reason) if loss.found.is_none() => {
+                    format!("branch of mode {mode} ends after U = {:.3} m/s: {reason}; {again}", loss.since)
+                }
+                LossReason::Jumped(reason) => {
+                    format!("branch of mode {mode} loses its root after U = {:.3} m/s: {reason}; {again}", loss.since)
+                }
+            });
         }
         let other: Vec<&(f64, PointFailure)> =
             self.failures.iter().filter(|(_, f)| *f != PointFailure::LostFrequency).collect();
@@ -225,10 +294,10 @@ const SAME_ROOT: f64 = 1e-6;
 
 /// Two branches found on the same eigenvalue at the latest wind speed `u`: one of them jumped
 /// onto the other's root. The one that resumed after a gap, or else the one less correlated with
-/// its own previous point, jumped: it ends there (its point dropped), so that a root carries one
+/// its own previous point, jumped: it loses its root there (its point dropped), so that a root carries one
 /// branch's name and the critical branch is the one whose own continuation crosses zero. Pairs
 /// where neither can be told are counted into `merged`: `(pair, first wind speed, how many speeds)`.
-fn resolve_merges(tracks: &mut [Track], u: f64, merged: &mut Vec<((usize, usize), f64, usize)>) {
+fn resolve_merges(system: &dyn Aeroelastic, tracks: &mut [Track], u: f64, merged: &mut Vec<((usize, usize), f64, usize)>) {
     for a in 0..tracks.len() {
         for b in a + 1..tracks.len() {
             let (Some(Some(pa)), Some(Some(pb))) = (tracks[a].branch.points.last(), tracks[b].branch.points.last()) else {
@@ -237,7 +306,7 @@ fn resolve_merges(tracks: &mut [Track], u: f64, merged: &mut Vec<((usize, usize)
             if (pa.eigenvalue - pb.eigenvalue).norm() > SAME_ROOT * pa.eigenvalue.norm() {
                 continue;
             }
-            let (ca, cb) = (tracks[a].continuity(), tracks[b].continuity());
+            let (ca, cb) = (tracks[a].continuity(system), tracks[b].continuity(system));
             let jumper = match (ca, cb) {
                 (Some(x), Some(y)) if x < y => Some((a, b)),
                 (Some(x), Some(y)) if y < x => Some((b, a)),
@@ -251,7 +320,8 @@ fn resolve_merges(tracks: &mut [Track], u: f64, merged: &mut Vec<((usize, usize)
                 continue;
             };
             let other_mode = tracks[other].branch.mode;
-            tracks[j].lose_last(format!("at U = {u:.3} m/s its iteration found the root of mode {other_mode}'s branch"));
+            let reason = format!("at U = {u:.3} m/s its iteration found the root of mode {other_mode}'s branch");
+            tracks[j].lose_last(u, LossReason::Jumped(reason));
         }
     }
 }
@@ -286,7 +356,7 @@ pub fn sweep(
         for (track, start) in tracks.iter_mut().zip(starts) {
             track.advance(system, start, u);
         }
-        resolve_merges(&mut tracks, u, &mut merged);
+        resolve_merges(system, &mut tracks, u, &mut merged);
         if !progress((si + 1) as f64 / speeds.len() as f64) {
             cancelled = true;
             break;
@@ -339,7 +409,7 @@ fn continue_branch(
         let base = &nodes[nodes.len() - 1].1;
         let attempt = solve_point_with(system, target, predicted, &start, shift);
         let ok = match &attempt {
-            Ok(p) => mac(&p.vector, &base.vector) >= CONTINUITY_MAC,
+            Ok(p) => mac(system, &p.vector, &base.vector) >= CONTINUITY_MAC,
             Err(_) => false,
         };
         if ok || halvings >= MAX_HALVINGS {

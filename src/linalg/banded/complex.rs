@@ -101,12 +101,15 @@ impl ComplexBand {
     }
 
     /// LU factorisation with partial pivoting `P A = L U` (row interchanges within the band,
-    /// `U` with up to `kl + ku` superdiagonals). `Err` when a whole pivot column is zero (singular).
+    /// `U` with up to `kl + ku` superdiagonals). [`LuFailure::Singular`] when a whole pivot column
+    /// is zero (the matrix is singular to working precision), [`LuFailure::NonFinite`] when the
+    /// largest pivot candidate is not finite (a NaN or infinity in the matrix): a caller can tell
+    /// an exact eigenvalue of a pencil from a broken evaluation.
     ///
     /// The last column each row can reach is tracked (`i + ku`, widened only where a row
     /// interchange or an elimination from a wider pivot row fills it in), so where pivoting
     /// rarely swaps, elimination and solves run over about `ku` columns, not `kl + ku`.
-    pub fn lu(mut self) -> Result<ComplexBandLu> {
+    pub fn lu(mut self) -> std::result::Result<ComplexBandLu, LuFailure> {
         let (n, kl, ku, w) = (self.n, self.kl, self.ku, self.width());
         let mut pivots = vec![0; n];
         let mut lower = vec![Complex::new(0.0, 0.0); n * kl];
@@ -116,15 +119,22 @@ impl ComplexBand {
             let last = (j + kl).min(n - 1);
             let mut p = j;
             let mut best = norm1(self.data[j * w + kl]);
+            // A NaN candidate never compares greater, so it could hide behind a finite pivot or
+            // pass for a zero one: every candidate's finiteness is checked.
+            let mut finite = best.is_finite();
             for i in j + 1..=last {
                 let v = norm1(self.data[i * w + j + kl - i]);
+                finite &= v.is_finite();
                 if v > best {
                     best = v;
                     p = i;
                 }
             }
-            if !(best > 0.0 && best.is_finite()) {
-                return Err(Error::numerical("banded LU", format!("singular or non-finite pivot in column {j}")));
+            if !finite {
+                return Err(LuFailure::NonFinite { column: j });
+            }
+            if best == 0.0 {
+                return Err(LuFailure::Singular { column: j });
             }
             pivots[j] = p;
             if p != j {
@@ -152,6 +162,36 @@ impl ComplexBand {
             }
         }
         Ok(ComplexBandLu { factor: self, lower, pivots, extent })
+    }
+}
+
+/// Why a [`ComplexBand`] has no LU factors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LuFailure {
+    /// Every pivot candidate of `column` is zero: the matrix is singular to working precision.
+    Singular {
+        /// The pivot column (0-based).
+        column: usize,
+    },
+    /// A pivot candidate of `column` is NaN or infinite: the matrix was not finite.
+    NonFinite {
+        /// The pivot column (0-based).
+        column: usize,
+    },
+}
+
+impl std::fmt::Display for LuFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LuFailure::Singular { column } => write!(f, "singular: no non-zero pivot in column {column}"),
+            LuFailure::NonFinite { column } => write!(f, "non-finite entry in pivot column {column}"),
+        }
+    }
+}
+
+impl From<LuFailure> for Error {
+    fn from(failure: LuFailure) -> Error {
+        Error::numerical("banded LU", failure.to_string())
     }
 }
 

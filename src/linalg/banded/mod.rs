@@ -4,7 +4,7 @@
 pub mod complex;
 pub mod symmetric;
 
-pub use complex::{ComplexBand, ComplexBandLu, ComplexPair};
+pub use complex::{ComplexBand, ComplexBandLu, ComplexPair, LuFailure};
 pub use symmetric::{BandCholesky, SymmetricBand};
 
 #[cfg(test)]
@@ -66,7 +66,14 @@ mod tests {
         let twice = s.add_scaled(1.0, &s);
         let (p, q) = s.mul_complex_pair(&twice, &b).unwrap();
         assert!((p - &sd).norm() < TOL * b.norm() && (q - &sd * Complex::new(2.0, 0.0)).norm() < TOL * b.norm());
-        assert!(ComplexBand::zeros(4, 1, 1).lu().is_err());
+        assert_eq!(ComplexBand::zeros(4, 1, 1).lu().err(), Some(LuFailure::Singular { column: 0 }));
+        let mut broken = ComplexBand::zeros(4, 1, 1);
+        for i in 0..4 {
+            broken.add(i, i, Complex::new(1.0, 0.0)).unwrap();
+        }
+        // A NaN below a finite pivot is no zero pivot: the matrix is broken, not singular.
+        broken.add(2, 1, Complex::new(f64::NAN, 0.0)).unwrap();
+        assert_eq!(broken.lu().err(), Some(LuFailure::NonFinite { column: 1 }));
     }
 
     #[test]
