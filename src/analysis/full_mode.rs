@@ -190,13 +190,16 @@ pub(super) fn rayleigh_warning(zeta: f64, modes: &[Mode], used: &[&Mode]) -> Opt
     let lacking = format!("the computed modes hold no symmetric {} mode", missing.join(" or "));
     Some(if heave.angular_frequency == torsion.angular_frequency {
         format!(
-            "Rayleigh damping: {lacking}, so both anchors are mode {} ({} Hz): C_s = a M + b K with a = zeta omega,              b = zeta / omega (the limit of Eq. 21-22 as the anchors meet), damping ratio {zeta} at that mode and              zeta/2 (omega/omega_i + omega_i/omega) at mode i",
+            "Rayleigh damping: {lacking}, so both anchors are mode {} ({} Hz): C_s = a M + b K with a = zeta omega, \
+             b = zeta / omega (the limit of Eq. 21-22 as the anchors meet), damping ratio {zeta} at that mode and \
+             zeta/2 (omega/omega_i + omega_i/omega) at mode i",
             heave.number,
             short(heave.frequency_hz)
         )
     } else {
         format!(
-            "Rayleigh damping: {lacking}, so its anchors are modes {} ({} Hz) and {} ({} Hz), the first and last              followed modes: damping ratio {zeta} at those two",
+            "Rayleigh damping: {lacking}, so its anchors are modes {} ({} Hz) and {} ({} Hz), the first and last \
+             followed modes: damping ratio {zeta} at those two",
             heave.number,
             short(heave.frequency_hz),
             torsion.number,
