@@ -140,7 +140,7 @@ fn refine(system: &dyn Aeroelastic, ua: f64, pa: &Point, ub: f64, pb: &Point, sh
     let point = if failed.is_some() {
         interpolated
     } else {
-        on_branch(system, u, interpolated.eigenvalue, &interpolated.vector, shift).unwrap_or(interpolated)
+        on_branch(system, u, sb.eigenvalue, &sb.vector, shift).unwrap_or(interpolated)
     };
     Crossing { wind_speed: u, point, tried, bracket: (a, b), failed }
 }
