@@ -103,8 +103,10 @@ pub const LOST_FREQUENCY: f64 = 1e-6;
 /// Algebra Appl. 309 (2000) 339-361) with `|M z|` for `|M| |z|` etc., so never smaller than
 /// Tisseur's. Converged points have residuals of the eigenvalue's and vector's last corrections:
 /// [`VECTOR_TOLERANCE`] (1e-8) for the vector and [`NEAR_DEFECTIVE_TOLERANCE`] (1e-7) for the
-/// eigenvalue at worst, measured at most 3e-8 over the presets (docs/robustness.md); a point
-/// that is no eigenpair has a residual of order 1. 1e-6 lies between, with a margin of 30.
+/// eigenvalue at worst; measured over every preset's sweep at most 5.2e-8 (close-frequencies,
+/// near a double root at 15.98 m/s), most below 1e-10. A point that is no eigenpair has a
+/// residual of order 1 (the old code's invented points: 0.75 in tests/flutter_points.rs). 1e-6
+/// lies between, 20 times the largest measured.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-6;
 
 /// Relative move of `lambda` when `P(lambda)` is singular to working precision (`lambda` is an
