@@ -35,7 +35,8 @@ fn unit(v: [f64; 2]) -> DVector<Complex<f64>> {
 /// Undamped `M = I`, `K = diag(1, 4)`: roots `i` and `2i`. Started exactly at `lambda = i` (so
 /// `P(i) = diag(0, 3)` is singular) with the vector (1, 1), the point is `i` with the vector
 /// (1, 0), residual at rounding. The old code returned the start vector (1, 1) as the eigenvector
-/// of `i`: a residual of 3/4 of `|K z|`.
+/// of `i`: a relative residual `|P z| / (|lambda|^2 |M z| + |lambda| |C z| + |K z|)` of
+/// `(3/sqrt 2) / (1 + sqrt(17/2))` = 0.54.
 #[test]
 fn an_exact_eigenvalue_still_gets_its_own_vector() {
     let s = diagonal([1.0, 1.0], [0.0, 0.0], [1.0, 4.0]);

@@ -105,7 +105,7 @@ pub const LOST_FREQUENCY: f64 = 1e-6;
 /// [`VECTOR_TOLERANCE`] (1e-8) for the vector and [`NEAR_DEFECTIVE_TOLERANCE`] (1e-7) for the
 /// eigenvalue at worst; measured over every preset's sweep at most 5.2e-8 (close-frequencies,
 /// near a double root at 15.98 m/s), most below 1e-10. A point that is no eigenpair has a
-/// residual of order 1 (the old code's invented points: 0.75 in tests/flutter_points.rs). 1e-6
+/// residual of order 1 (the old code's invented point in tests/flutter_points.rs: 0.54). 1e-6
 /// lies between, 20 times the largest measured.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-6;
 
