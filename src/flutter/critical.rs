@@ -4,7 +4,10 @@
 //!
 //! A crossing is never dropped. The bracket is a pair of consecutive *converged* points of the
 //! branch, so a sign change across wind speeds where the branch had no converged point is still
-//! seen. Each solve of the refinement must stay on the branch (mass-weighted MAC of at least
+//! seen; but not across a stretch where the branch was non-oscillatory (real roots, no decrement
+//! to interpolate): a branch that comes back from one already unstable became so while not
+//! followed (through a real root, i.e. static divergence, or through a crossing of a stretch
+//! where it oscillated again unseen), and a warning says so. Each solve of the refinement must stay on the branch (mass-weighted MAC of at least
 //! [`CONTINUITY_MAC`] with the bracket end it starts from); where one fails, the crossing is the
 //! zero of the decrement interpolated linearly between the converged ends of the bracket reached
 //! so far, with the eigenvalue interpolated linearly there ([`CriticalSource::Interpolated`],
@@ -15,9 +18,12 @@ use super::point::*;
 use super::sweep::*;
 use super::*;
 
+/// `non_oscillatory[b]`: the wind speeds of branch b's last own points before it turned
+/// non-oscillatory.
 pub(super) fn find_critical(
     system: &dyn Aeroelastic,
     branches: &[Branch],
+    non_oscillatory: &[Vec<f64>],
     speeds: &[f64],
     warnings: &mut Vec<String>,
     shifts: &mut [Shift],
@@ -35,6 +41,17 @@ pub(super) fn find_critical(
                 break;
             }
             let (ua, ub) = (speeds[ka], speeds[kb]);
+            if non_oscillatory[bi].contains(&ua) {
+                warnings.push(format!(
+                    "branch of mode {}: non-oscillatory after U = {ua} m/s, it is found again at U = {ub} m/s already \
+                     unstable (decrement {:.4}); with no decrement in between, no flutter crossing is taken across that \
+                     stretch: it became unstable there while not followed, through a real root (static divergence, see \
+                     divergence_wind_speed) or a crossing not seen, which U_F does not include",
+                    b.mode,
+                    pb.log_decrement()
+                ));
+                continue;
+            }
             if kb > ka + 1 {
                 warnings.push(format!(
                     "branch of mode {}: its decrement changes sign between its converged points at U = {ua} and {ub} m/s, \

@@ -236,6 +236,11 @@ impl Track {
         }
     }
 
+    /// The wind speeds of the branch's last own points before it turned non-oscillatory.
+    fn non_oscillatory_after(&self) -> Vec<f64> {
+        self.losses.iter().filter(|l| matches!(l.reason, LossReason::NonOscillatory(_))).map(|l| l.since).collect()
+    }
+
     /// The branch has lost its root after its current point, for `reason`.
     fn lose_current(&mut self, reason: LossReason) {
         let State::Tracking { wind_speed, point, .. } = &self.state else { return };
@@ -369,10 +374,11 @@ pub fn sweep(
             tracks[a].branch.mode, tracks[b].branch.mode
         ));
     }
+    let non_oscillatory: Vec<Vec<f64>> = tracks.iter().map(Track::non_oscillatory_after).collect();
     let (branches, mut shifts): (Vec<Branch>, Vec<Shift>) = tracks.into_iter().map(|t| (t.branch, t.shift)).unzip();
     let speeds_done = speeds[..branches.first().map_or(0, |b| b.points.len())].to_vec();
     let critical =
-        if cancelled { None } else { find_critical(system, &branches, &speeds_done, &mut warnings, &mut shifts) };
+        if cancelled { None } else { find_critical(system, &branches, &non_oscillatory, &speeds_done, &mut warnings, &mut shifts) };
     if let Some(&first) = speeds_done.first() {
         warnings.extend(unstable_at_start(&branches, first));
     }
