@@ -433,6 +433,7 @@ function render() {
   $('summary').hidden = false;
   setValue('critical-wind-speed', f.critical_wind_speed);
   $('critical-wind-speed-unit').hidden = f.critical_wind_speed == null;
+  $('critical-approximate').hidden = f.critical_source !== 'interpolated';
   setValue('critical-frequency', f.critical_frequency_hz);
   $('critical-frequency-unit').hidden = f.critical_frequency_hz == null;
   const branch = f.branches.find((b) => b.mode === f.critical_branch);
