@@ -178,6 +178,7 @@ pub const FIELDS: &[Field] = &[
     field("derivatives.quasi_steady.lift_slope", "1/rad", Q::Coefficient, D::Required, Rule::Finite),
     field("derivatives.quasi_steady.moment", "-", Q::Coefficient, D::Value(0.0), Rule::Finite),
     field("derivatives.quasi_steady.moment_slope", "1/rad", Q::Coefficient, D::Required, Rule::Finite),
+    field("derivatives.table.axis", "m", Q::Length, D::Derived("mid-width, at the height of the model's axis"), Rule::Finite),
     field("deck.segments.from", "m", Q::Length, D::Derived("none: spans says where"), Rule::Finite),
     field("deck.segments.to", "m", Q::Length, D::Derived("none: spans says where"), Rule::Finite),
     field("deck.segments.thickness", "m", Q::Length, D::Derived("the deck's thickness"), Rule::Positive),

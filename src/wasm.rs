@@ -94,7 +94,7 @@ pub fn theodorsen(kind: &str, k: f64) -> Result<JsValue, JsValue> {
     if !(k.is_finite() && k > 0.0) {
         return Err(failure("input", &format!("reduced frequency k = {k}: must be a positive number")));
     }
-    let (re, im) = crate::aero::theodorsen(kind, k);
+    let (re, im) = crate::aero::theodorsen(kind, k).map_err(|e| error_to_js(&Error::from(e)))?;
     to_js(&Complex { re, im })
 }
 
@@ -339,7 +339,7 @@ pub fn suggested_studies(name: &str) -> Result<JsValue, JsValue> {
 pub fn derivative_curves(model_json: &str) -> Result<JsValue, JsValue> {
     let value: serde_json::Value = serde_json::from_str(model_json).map_err(|e| failure("input", &e.to_string()))?;
     let (model, _) = crate::analysis::parse(&value).map_err(|e| error_to_js(&e))?;
-    to_js(&crate::aero::derivative_curves(&model.derivatives, DERIVATIVE_SAMPLES))
+    to_js(&crate::aero::derivative_curves(&model.derivatives, DERIVATIVE_SAMPLES).map_err(|e| error_to_js(&e))?)
 }
 
 /// Points per curve of the derivatives plot.

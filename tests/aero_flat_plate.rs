@@ -18,7 +18,7 @@
 
 use nalgebra::Complex;
 use std::f64::consts::PI;
-use stripflutter::aero::{flat_plate, shift_pitch_axis, theodorsen, FlutterDerivatives};
+use stripflutter::aero::{flat_plate, shift_axis, theodorsen, AeroError, FlutterDerivatives};
 use stripflutter::model::TheodorsenKind::{self, Exact, Jones};
 
 type C64 = Complex<f64>;
@@ -35,7 +35,7 @@ const B: f64 = 40.0;
 fn theodorsen_forces(kind: TheodorsenKind, kk: f64, a: f64) -> ((C64, C64), (C64, C64)) {
     let b = B / 2.0;
     let omega = kk * U / B;
-    let (f, g) = theodorsen(kind, kk / 2.0);
+    let (f, g) = theodorsen(kind, kk / 2.0).unwrap();
     let c = C64::new(f, g);
     let iw = C64::new(0.0, omega);
     let lm = |hd: C64, al: C64| {
@@ -93,7 +93,7 @@ const REDUCED_FREQUENCIES: [f64; 7] = [0.01, 0.1, 0.3, 0.63, 1.0, 2.5, 8.0];
 fn flat_plate_derivatives_reproduce_theodorsen_about_mid_chord() {
     for kind in [Exact, Jones] {
         for kk in REDUCED_FREQUENCIES {
-            let d = flat_plate(kind, kk);
+            let d = flat_plate(kind, kk).unwrap();
             check(kind, kk, 0.0, &d);
             assert!(d.h[4..].iter().chain(&d.a[4..]).chain(&d.p).all(|&v| v == 0.0));
         }
@@ -105,18 +105,24 @@ fn shifted_derivatives_reproduce_theodorsen_about_any_axis() {
     for kind in [Exact, Jones] {
         for kk in REDUCED_FREQUENCIES {
             for a in [-0.5, -0.2, 0.3, 0.6] {
-                let d = shift_pitch_axis(&flat_plate(kind, kk), a);
+                let d = shift_pitch_axis(&flat_plate(kind, kk).unwrap(), a);
                 check(kind, kk, a, &d);
             }
         }
     }
 }
 
+/// The derivatives about Theodorsen's pitch axis `a` half-widths behind mid-width: the
+/// horizontal shift of `aero::shift_axis` by `e_x / B = a/2`.
+fn shift_pitch_axis(d: &FlutterDerivatives, a: f64) -> FlutterDerivatives {
+    shift_axis(d, [0.5 * a, 0.0]).unwrap()
+}
+
 #[test]
 fn shift_pitch_axis_is_a_group() {
     // Moving the axis by a1 then by a2 (measured from the new axis, same half-width unit) is one
     // move by a1 + a2; moving back undoes it. Exact algebra; 1e-12 relative is rounding.
-    let mut d = flat_plate(Exact, 0.4);
+    let mut d = flat_plate(Exact, 0.4).unwrap();
     d.h[4] = 0.7;
     d.h[5] = -1.3;
     d.p = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
@@ -139,7 +145,7 @@ fn quasi_steady_limits() {
     const QS_TOL: f64 = 1e-4;
     for kind in [Exact, Jones] {
         let kk = 1e-5;
-        let d = flat_plate(kind, kk);
+        let d = flat_plate(kind, kk).unwrap();
         assert!((kk * kk * d.h[2] - 2.0 * PI).abs() < QS_TOL * 2.0 * PI);
         assert!((kk * kk * d.a[2] - PI / 2.0).abs() < QS_TOL * PI);
         assert!((kk * d.h[0] + 2.0 * PI).abs() < QS_TOL * 2.0 * PI);
@@ -149,16 +155,20 @@ fn quasi_steady_limits() {
 #[test]
 fn special_reduced_frequencies_never_give_nan() {
     for kind in [Exact, Jones] {
-        for kk in [0.0, -0.0, 1e-300, -0.5, f64::INFINITY, f64::NAN, f64::MAX] {
-            let d = flat_plate(kind, kk);
+        for kk in [0.0, -0.0, 1e-300, -0.5, f64::INFINITY, f64::MAX] {
+            let d = flat_plate(kind, kk).unwrap();
             assert!(d.h.iter().chain(&d.a).all(|v| v.is_finite()), "K = {kk}: {d:?}");
         }
         // Infinite K: only the added-mass terms survive (H4 = pi/2, A3 = pi/64).
-        let d = flat_plate(kind, f64::INFINITY);
+        let d = flat_plate(kind, f64::INFINITY).unwrap();
         assert_eq!(d.h[3], PI / 2.0);
         assert_eq!(d.a[2], PI / 64.0);
-        assert_eq!(flat_plate(kind, -0.5), flat_plate(kind, 0.5));
-        assert_eq!(flat_plate(kind, f64::NAN), FlutterDerivatives::default());
+        assert_eq!(flat_plate(kind, -0.5).unwrap(), flat_plate(kind, 0.5).unwrap());
+        // K = NaN has no derivatives: an error carrying it (all zeros before issue 21).
+        match flat_plate(kind, f64::NAN) {
+            Err(AeroError::ReducedFrequency(k)) => assert!(k.is_nan()),
+            other => panic!("{kind:?}: derivatives at K = NaN: {other:?}"),
+        }
     }
 }
 
@@ -176,7 +186,7 @@ fn shifted_derivatives_match_scanlans_general_axis_flat_plate() {
     // shift_pitch_axis(flat_plate(K), a). Same algebra on O(1) numbers: ALGEBRA_TOL relative.
     for kk in REDUCED_FREQUENCIES {
         for a in [-0.4, 0.0, 0.25, 0.5] {
-            let (f, g) = theodorsen(Exact, kk / 2.0);
+            let (f, g) = theodorsen(Exact, kk / 2.0).unwrap();
             let k2 = kk * kk;
             let star_h = [
                 -2.0 * PI * f / kk,
@@ -194,7 +204,7 @@ fn shifted_derivatives_match_scanlans_general_axis_flat_plate() {
             ];
             let flip = [1.0, -1.0, -1.0, 1.0]; // H1..H4 heave-down -> this tool
             let flip_a = [-1.0, 1.0, 1.0, -1.0]; // A1..A4
-            let d = shift_pitch_axis(&flat_plate(Exact, kk), a);
+            let d = shift_pitch_axis(&flat_plate(Exact, kk).unwrap(), a);
             for i in 0..4 {
                 let (wh, wa) = (flip[i] * star_h[i], flip_a[i] * star_a[i]);
                 assert!(

@@ -19,8 +19,8 @@ fn flat_plate_quasi_steady_is_theodorsen_at_low_reduced_frequency() {
     // K = 1e-4 (k = 5e-5) be below 1e-3 relative (1 - F(5e-5) is about 4e-4).
     let mut last = f64::INFINITY;
     for k in [1e-1, 1e-2, 1e-3, 1e-4] {
-        let t = flat_plate(TheodorsenKind::Exact, k);
-        let q = quasi_steady(&qs, k);
+        let t = flat_plate(TheodorsenKind::Exact, k).unwrap();
+        let q = quasi_steady(&qs, k).unwrap();
         let pairs = [(k * t.h[0], k * q.h[0]), (k * k * t.h[2], k * k * q.h[2]), (k * t.a[0], k * q.a[0]), (k * k * t.a[2], k * k * q.a[2])];
         let gap = pairs.iter().map(|(a, b)| (a / b - 1.0).abs()).fold(0.0, f64::max);
         assert!(gap < last, "K = {k}: gap {gap} after {last}");
@@ -28,7 +28,7 @@ fn flat_plate_quasi_steady_is_theodorsen_at_low_reduced_frequency() {
     }
     assert!(last < 1e-3, "K = 1e-4: gap {last}");
     // The quasi-steady limits themselves: -2 pi, 2 pi, -pi/2, pi/2.
-    let q = quasi_steady(&qs, 0.3);
+    let q = quasi_steady(&qs, 0.3).unwrap();
     assert!((0.3 * q.h[0] + 2.0 * PI).abs() < 1e-12 && (0.09 * q.h[2] - 2.0 * PI).abs() < 1e-12);
     assert!((0.3 * q.a[0] + PI / 2.0).abs() < 1e-12 && (0.09 * q.a[2] - PI / 2.0).abs() < 1e-12);
 }
@@ -39,7 +39,7 @@ fn quasi_steady_forces_follow_the_relative_wind() {
     // with the relative-wind force law written out directly (module docs), per q B = 1.
     let c = StaticCoefficients { depth_ratio: 0.15, drag: 0.9, drag_slope: -0.4, lift: -0.2, lift_slope: 4.8, moment: 0.03, moment_slope: 1.1 };
     let (k, r) = (0.7, c.depth_ratio);
-    let d = quasi_steady(&c, k);
+    let d = quasi_steady(&c, k).unwrap();
     // Per unit p'/U: drag -2 (D/B) C_D (dynamic pressure), lift -2 C_L, moment -2 C_M.
     assert!((k * d.p[0] + 2.0 * r * c.drag).abs() < 1e-12);
     assert!((k * d.h[4] + 2.0 * c.lift).abs() < 1e-12);

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 use stripflutter::aero::{
-    derivatives_at, flat_plate, tabulate_flat_plate, DerivativeTable, Extrapolation, FlutterDerivatives,
+    derivatives_at, flat_plate, tabulate_flat_plate, AeroError, DerivativeTable, Extrapolation, FlutterDerivatives,
     Interpolation,
     TableConvention::{HeaveDown, ThisTool},
 };
@@ -18,6 +18,11 @@ const EXACT_TOL: f64 = 1e-12;
 /// largest magnitude over the mid range 2..30. Scaled by the largest magnitude, not pointwise,
 /// because H2, H4 and A2 cross zero in that range, where a relative error means nothing.
 const TABULATED_FLAT_PLATE_TOL: f64 = 5e-3;
+
+/// The table checked, then evaluated at `U/(f B) = ur`.
+fn at(t: &DerivativeTable, ur: f64) -> (FlutterDerivatives, Option<String>) {
+    t.checked().unwrap().at(ur).unwrap()
+}
 
 fn field_paths(e: Error) -> Vec<String> {
     match e {
@@ -35,7 +40,7 @@ fn csv_with_any_accepted_header_reads_back_its_rows() {
         assert_eq!(t.columns["H1"], vec![-0.5, -1.1, -2.6]);
         assert_eq!(t.columns["A2"], vec![-0.02, -0.05, -0.15]);
         assert_eq!(t.interpolation, Interpolation::MonotoneCubic);
-        let (d, w) = t.at(4.0);
+        let (d, w) = at(&t, 4.0);
         assert!(w.is_none());
         assert_eq!((d.h[0], d.a[1], d.p[3]), (-1.1, -0.05, 0.2));
         // Missing columns are zero.
@@ -126,10 +131,11 @@ fn json_forms_parse_and_validate() {
             "derivatives.table.columns.H9"
         ]
     );
-    // An invalid table evaluates to zero derivatives with a warning, never NaN or a panic.
-    let (d, w) = t.at(2.0);
-    assert_eq!(d, FlutterDerivatives::default());
-    assert!(w.unwrap().contains("invalid"));
+    // An invalid table cannot be evaluated at all (before issue 21 it gave zero derivatives with
+    // a warning): checking it, once, gives the same problems as an error.
+    assert_eq!(field_paths(t.checked().unwrap_err()), paths);
+    let src = Derivatives::Table(t);
+    assert_eq!(field_paths(derivatives_at(&src, 1.0).unwrap_err()), paths);
 }
 
 #[test]
@@ -143,7 +149,7 @@ fn heave_down_tables_convert_to_this_tools_flat_plate() {
     let mut csv = String::from("U/fB,H1,H2,H3,H4,A1,A2,A3,A4\n");
     for u in ur {
         let kk = 2.0 * PI / u;
-        let (f, g) = stripflutter::aero::theodorsen(Exact, kk / 2.0);
+        let (f, g) = stripflutter::aero::theodorsen(Exact, kk / 2.0).unwrap();
         let row = [
             -2.0 * PI * f / kk,
             -PI / (2.0 * kk) * (1.0 + f + 4.0 * g / kk),
@@ -159,8 +165,8 @@ fn heave_down_tables_convert_to_this_tools_flat_plate() {
     let table = DerivativeTable::from_csv(&csv, HeaveDown).unwrap();
     let converted = table.to_this_tool();
     for (i, &u) in ur.iter().enumerate() {
-        let want = flat_plate(Exact, 2.0 * PI / u);
-        for (got, want) in [table.at(u).0, converted.at(u).0].iter().zip([want, want]) {
+        let want = flat_plate(Exact, 2.0 * PI / u).unwrap();
+        for (got, want) in [at(&table, u).0, at(&converted, u).0].iter().zip([want, want]) {
             for j in 0..4 {
                 assert!(
                     (got.h[j] - want.h[j]).abs() <= EXACT_TOL * want.h[j].abs().max(1.0),
@@ -181,7 +187,7 @@ fn heave_down_tables_convert_to_this_tools_flat_plate() {
         HeaveDown,
     )
     .unwrap();
-    let (d, _) = t.at(1.5);
+    let (d, _) = at(&t, 1.5);
     assert_eq!((d.h[4], d.h[5], d.a[4], d.a[5]), (-1.0, -1.0, 1.0, 1.0));
     assert_eq!(d.p, [1.0, 1.0, 1.0, 1.0, -1.0, -1.0]);
 }
@@ -201,9 +207,10 @@ fn interpolation_is_exact_where_it_must_be_and_never_overshoots() {
             extrapolation: Extrapolation::Reduced,
             reduced_velocity: x.to_vec(),
             columns: [("H1".to_string(), line.clone()), ("A1".to_string(), quad.clone())].into(),
+            axis: None,
         };
         for q in [1.2, 2.0, 2.9, 3.7, 5.9] {
-            let (d, w) = t.at(q);
+            let (d, w) = at(&t, q);
             assert!(w.is_none());
             assert!((d.h[0] - (2.0 - 0.3 * q)).abs() < EXACT_TOL, "{method:?} line at {q}");
             if method == Interpolation::MonotoneCubic && (1.5..=4.5).contains(&q) {
@@ -219,7 +226,7 @@ fn interpolation_is_exact_where_it_must_be_and_never_overshoots() {
     let mut q: f64 = 1.0;
     let mut prev = f64::NEG_INFINITY;
     while q <= 8.0 {
-        let v = t.at(q).0.h[0];
+        let v = at(&t, q).0.h[0];
         let k = ((q - 1.0).floor() as usize).min(6);
         let (lo, hi) = (ys[k].min(ys[k + 1]), ys[k].max(ys[k + 1]));
         assert!(v >= lo - EXACT_TOL && v <= hi + EXACT_TOL, "at {q}: {v} outside [{lo}, {hi}]");
@@ -234,32 +241,37 @@ fn outside_the_table_the_reduced_coefficients_are_held_with_a_warning() {
     // H1 (K H1 = H1 / v), H3 (K^2 H3 = H3 / v^2) and H4 (held as it is), v proportional to U/(f B).
     let t = DerivativeTable::from_csv("Ur,H1,H3,H4\n2,-1,4,0.5\n4,-3,20,0.7\n", ThisTool).unwrap();
     assert_eq!(t.extrapolation, Extrapolation::Reduced);
-    let (d, w) = t.at(1.0);
+    let (d, w) = at(&t, 1.0);
     assert!((d.h[0] + 0.5).abs() < EXACT_TOL && (d.h[2] - 1.0).abs() < EXACT_TOL && d.h[3] == 0.5, "{d:?}");
     assert!(w.unwrap().contains("below"));
-    let (d, w) = t.at(100.0);
+    let (d, w) = at(&t, 100.0);
     assert!((d.h[0] + 75.0).abs() < EXACT_TOL * 75.0 && (d.h[2] - 12500.0).abs() < EXACT_TOL * 12500.0 && d.h[3] == 0.7, "{d:?}");
     assert!(w.unwrap().contains("above"));
     // The force coefficients K X and K^2 X are those of the end rows: quasi-steady beyond the top.
     let k = |ur: f64| 2.0 * PI / ur;
-    assert!((k(100.0).powi(2) * t.at(100.0).0.h[2] - k(4.0).powi(2) * 20.0).abs() < EXACT_TOL);
+    assert!((k(100.0).powi(2) * at(&t, 100.0).0.h[2] - k(4.0).powi(2) * 20.0).abs() < EXACT_TOL);
     // The plain hold keeps the derivatives themselves.
     let mut hold = t.clone();
     hold.extrapolation = Extrapolation::Hold;
-    let (d, w) = hold.at(1.0);
+    let (d, w) = at(&hold, 1.0);
     assert_eq!((d.h[0], d.h[2], d.h[3]), (-1.0, 4.0, 0.5));
     assert!(w.unwrap().contains("end row held"));
-    assert_eq!(hold.at(100.0).0.h[0], -3.0);
+    assert_eq!(at(&hold, 100.0).0.h[0], -3.0);
     let src = Derivatives::Table(t);
-    // K = 0 is U/(f B) = inf: the last row, with a warning; NaN: zeros with a warning.
-    let (d, w) = derivatives_at(&src, 0.0);
+    // K = 0 is U/(f B) = inf: the last row, with a warning; NaN is an error naming it (zeros with
+    // a warning before issue 21).
+    let (d, w) = derivatives_at(&src, 0.0).unwrap();
     assert_eq!(d.h[0], -3.0);
     assert!(w.is_some());
-    let (d, w) = derivatives_at(&src, f64::NAN);
-    assert_eq!(d, FlutterDerivatives::default());
-    assert!(w.is_some());
+    let message = derivatives_at(&src, f64::NAN).unwrap_err().to_string();
+    assert!(message.contains("reduced frequency K = B omega / U is NaN"), "{message}");
+    let checked = match &src {
+        Derivatives::Table(t) => t.checked().unwrap(),
+        _ => unreachable!(),
+    };
+    assert!(matches!(checked.at(f64::NAN), Err(AeroError::ReducedVelocity(v)) if v.is_nan()));
     // U/(f B) = 2 pi / K: K = pi is the row at 2.
-    let (d, w) = derivatives_at(&src, PI);
+    let (d, w) = derivatives_at(&src, PI).unwrap();
     assert!((d.h[0] + 1.0).abs() < EXACT_TOL && w.is_none());
 }
 
@@ -275,14 +287,14 @@ fn reduced_interpolation_is_exact_for_power_laws() {
     let mut t = DerivativeTable::from_csv(&csv, ThisTool).unwrap();
     t.interpolation = Interpolation::Reduced;
     for q in [1.3, 3.0, 7.7] {
-        let (d, w) = t.at(q);
+        let (d, w) = at(&t, q);
         assert!(w.is_none());
         for (got, want) in [(d.h[0], -3.0 * q), (d.h[2], 7.0 * q * q), (d.h[3], 0.25)] {
             assert!((got - want).abs() < EXACT_TOL * want.abs(), "at {q}: {got} vs {want}");
         }
     }
     t.interpolation = Interpolation::Linear;
-    assert!((t.at(3.0).0.h[2] - 63.0).abs() > 1.0);
+    assert!((at(&t, 3.0).0.h[2] - 63.0).abs() > 1.0);
     let json = r#"{"convention": "this_tool", "interpolation": "reduced", "extrapolation": "hold",
                    "reduced_velocity": [1, 2], "columns": {"H1": [1, 2]}}"#;
     let t: DerivativeTable = serde_json::from_str(json).unwrap();
@@ -299,7 +311,7 @@ const NOTES_DIGITS: f64 = 5e-5;
 fn theodorsen_source_gives_the_notes_flat_plate() {
     for (k, f, g) in [(0.05, 0.90901, -0.13064), (0.1, 0.83192, -0.17230), (0.2, 0.72758, -0.18862), (0.5, 0.59794, -0.15071), (1.0, 0.53943, -0.10027)] {
         let kk = 2.0 * k;
-        let (d, w) = derivatives_at(&Derivatives::Theodorsen(Exact), kk);
+        let (d, w) = derivatives_at(&Derivatives::Theodorsen(Exact), kk).unwrap();
         assert!(w.is_none());
         // (value, size of its largest term)
         let want = [
@@ -323,16 +335,16 @@ fn theodorsen_source_gives_the_notes_flat_plate() {
 fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
     // 30 rows, U/(f B) = 0.5..40 evenly spaced.
     let ur: Vec<f64> = (0..30).map(|i| 0.5 + 39.5 * i as f64 / 29.0).collect();
-    let table = tabulate_flat_plate(Exact, &ur);
+    let table = tabulate_flat_plate(Exact, &ur).unwrap();
     assert!(table.validate().is_empty());
     let src = Derivatives::Table(table);
     let flat =
         |d: &FlutterDerivatives| [d.h[0], d.h[1], d.h[2], d.h[3], d.a[0], d.a[1], d.a[2], d.a[3]];
     // At the rows (through K = 2 pi / (U/fB) and back): exact up to rounding of that round trip.
     for &u in &ur {
-        let (d, w) = derivatives_at(&src, 2.0 * PI / u);
+        let (d, w) = derivatives_at(&src, 2.0 * PI / u).unwrap();
         assert!(w.is_none());
-        let (got, want) = (flat(&d), flat(&flat_plate(Exact, 2.0 * PI / u)));
+        let (got, want) = (flat(&d), flat(&flat_plate(Exact, 2.0 * PI / u).unwrap()));
         for (g, e) in got.iter().zip(want) {
             assert!((g - e).abs() <= 1e-9 * e.abs().max(1.0), "row {u}: {g} vs {e}");
         }
@@ -340,7 +352,7 @@ fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
     // Between the rows, over the mid range 2..30.
     let grid: Vec<f64> = (0..=2800).map(|i| 2.0 + i as f64 * 0.01).collect();
     let exact: Vec<[f64; 8]> =
-        grid.iter().map(|u| flat(&flat_plate(Exact, 2.0 * PI / u))).collect();
+        grid.iter().map(|u| flat(&flat_plate(Exact, 2.0 * PI / u).unwrap())).collect();
     let mut scale = [0.0f64; 8];
     for e in &exact {
         for j in 0..8 {
@@ -349,7 +361,7 @@ fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
     }
     let mut worst = [0.0f64; 8];
     for (u, e) in grid.iter().zip(&exact) {
-        let got = flat(&derivatives_at(&src, 2.0 * PI / u).0);
+        let got = flat(&derivatives_at(&src, 2.0 * PI / u).unwrap().0);
         for j in 0..8 {
             worst[j] = worst[j].max((got[j] - e[j]).abs() / scale[j]);
         }

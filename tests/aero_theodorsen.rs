@@ -1,7 +1,7 @@
 //! Theodorsen's function and the Bessel functions beneath it, against tabulated values.
 
 use std::f64::consts::PI;
-use stripflutter::aero::theodorsen;
+use stripflutter::aero::{theodorsen, AeroError};
 use stripflutter::model::TheodorsenKind::{Exact, Jones};
 use stripflutter::aero::bessel::{bessel_j0, bessel_j1, bessel_y0, bessel_y1, hankel_pq};
 
@@ -116,7 +116,7 @@ fn exact_theodorsen_matches_tabulated_values() {
         (1.0, 0.53943, -0.10027),
     ];
     for (k, f, g) in table {
-        let (cf, cg) = theodorsen(Exact, k);
+        let (cf, cg) = theodorsen(Exact, k).unwrap();
         eprintln!("k = {k}: F err {:.2e}, G err {:.2e}", cf - f, cg - g);
         assert!((cf - f).abs() < THEODORSEN_TABLE_TOL, "k = {k}: F = {cf}, table {f}");
         assert!((cg - g).abs() < THEODORSEN_TABLE_TOL, "k = {k}: G = {cg}, table {g}");
@@ -140,7 +140,7 @@ fn exact_theodorsen_matches_nine_digit_values() {
         (10.0, 0.500617885, -0.012446622),
     ];
     for (k, f, g) in table {
-        let (cf, cg) = theodorsen(Exact, k);
+        let (cf, cg) = theodorsen(Exact, k).unwrap();
         assert!((cf - f).abs() < NINE_DIGIT_TOL, "k = {k}: F = {cf}, reference {f}");
         assert!((cg - g).abs() < NINE_DIGIT_TOL, "k = {k}: G = {cg}, reference {g}");
     }
@@ -151,35 +151,41 @@ fn exact_theodorsen_large_k_follows_the_asymptote() {
     // C(k) = 1/2 - i/(8k) + O(1/k^2) (from P ~ 1, Q0 ~ -1/(8k), Q1 ~ 3/(8k)); the O(1/k^2) terms
     // are below 1/k^2, so the tolerance 1/k^2 is the size of what the asymptote neglects.
     for k in [20.0, 100.0, 1e4, 1e8, 1e200] {
-        let (f, g) = theodorsen(Exact, k);
+        let (f, g) = theodorsen(Exact, k).unwrap();
         assert!((f - 0.5).abs() <= 1.0 / (k * k), "k = {k}: F = {f}");
         assert!((g + 1.0 / (8.0 * k)).abs() <= 1.0 / (k * k), "k = {k}: G = {g}");
     }
     // Both sides of the switch from libm's Bessel functions to Hankel's factors (k = 20) agree to
     // rounding: each is good to about 1e-16 there (measured; `aero::theodorsen`), 1e-14 allows for
     // the division and the step of 1e-12 in k (dC/dk ~ 1/(8 k^2) ~ 3e-4: a change of 3e-16).
-    let (a, b) = (theodorsen(Exact, 20.0), theodorsen(Exact, 20.0 + 1e-12));
+    let (a, b) = (theodorsen(Exact, 20.0).unwrap(), theodorsen(Exact, 20.0 + 1e-12).unwrap());
     assert!((a.0 - b.0).abs() < 1e-14 && (a.1 - b.1).abs() < 1e-14, "{a:?} {b:?}");
 }
 
 #[test]
 fn theodorsen_limits_and_special_arguments() {
     for kind in [Exact, Jones] {
-        assert_eq!(theodorsen(kind, 0.0), (1.0, 0.0));
-        assert_eq!(theodorsen(kind, f64::NAN), (1.0, 0.0));
-        assert_eq!(theodorsen(kind, f64::INFINITY), (0.5, 0.0));
-        assert_eq!(theodorsen(kind, f64::NEG_INFINITY), (0.5, 0.0));
+        assert_eq!(theodorsen(kind, 0.0).unwrap(), (1.0, 0.0));
+        // No value at NaN: an error carrying the argument (it was C = 1 before issue 21).
+        match theodorsen(kind, f64::NAN) {
+            Err(AeroError::Theodorsen(k)) => assert!(k.is_nan()),
+            other => panic!("{kind:?}: C(NaN) = {other:?}"),
+        }
+        let message = stripflutter::Error::from(theodorsen(kind, f64::NAN).unwrap_err()).to_string();
+        assert!(message.contains("Theodorsen") && message.contains("NaN"), "{message}");
+        assert_eq!(theodorsen(kind, f64::INFINITY).unwrap(), (0.5, 0.0));
+        assert_eq!(theodorsen(kind, f64::NEG_INFINITY).unwrap(), (0.5, 0.0));
         // Conjugate symmetry for negative frequency.
-        let (f, g) = theodorsen(kind, 0.3);
-        assert_eq!(theodorsen(kind, -0.3), (f, -g));
+        let (f, g) = theodorsen(kind, 0.3).unwrap();
+        assert_eq!(theodorsen(kind, -0.3).unwrap(), (f, -g));
         // k -> 0: C -> 1 continuously (|C - 1| = O(k ln k)); k -> inf: C -> 1/2.
         for k in [1e-300, 1e-100, 1e-12, 1e-8] {
-            let (f, g) = theodorsen(kind, k);
+            let (f, g) = theodorsen(kind, k).unwrap();
             assert!(f.is_finite() && g.is_finite());
             assert!((f - 1.0).abs() < 1e-6 && g.abs() < 1e-6, "{kind:?} k = {k}: {f} {g}");
         }
         for k in [1e8, 1e150, 1e300, f64::MAX] {
-            let (f, g) = theodorsen(kind, k);
+            let (f, g) = theodorsen(kind, k).unwrap();
             assert!((f - 0.5).abs() < 1e-7 && g.abs() < 1e-7, "{kind:?} k = {k}: {f} {g}");
         }
     }
@@ -194,8 +200,8 @@ fn jones_approximation_is_close_to_exact() {
     let mut worst: f64 = 0.0;
     let mut k = 0.001;
     while k < 50.0 {
-        let (fe, ge) = theodorsen(Exact, k);
-        let (fj, gj) = theodorsen(Jones, k);
+        let (fe, ge) = theodorsen(Exact, k).unwrap();
+        let (fj, gj) = theodorsen(Jones, k).unwrap();
         worst = worst.max((fe - fj).abs()).max((ge - gj).abs());
         k *= 1.05;
     }

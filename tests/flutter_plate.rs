@@ -106,7 +106,7 @@ fn table2_full_mode_agrees_with_multi_mode() {
 const DENSE_DIVERGENCE: f64 = 1e-8;
 
 fn dense_divergence(deck: &DeckModel, kinematics: &SectionKinematics, model: &stripflutter::model::Model) -> f64 {
-    let (a1, _) = analysis::deck_aero_matrices(model, 40.0, 0.0, 1.0, 1e-6);
+    let (a1, _) = analysis::Forces::new(model, stripflutter::aero::Reference { offset: 0.0, mid_width: None, height: 0.0 }).unwrap().matrices(40.0, 1.0, 1e-6).unwrap();
     let k1 = SectionLoad::new(deck, kinematics, AeroLoad::Consistent).matrix(&a1);
     let a = deck.stiffness_dense().lu().solve(&k1).unwrap();
     a.complex_eigenvalues()
@@ -126,7 +126,7 @@ fn full_mode_divergence_is_on_all_unknowns() {
     let fit = dense_divergence(&deck, &SectionKinematics::flat(&deck.nodal_lines, 20.0), &model);
     println!("full-mode U_d {uf}, dense {fit}, multi-mode {um}");
     assert!((uf / fit - 1.0).abs() < DENSE_DIVERGENCE, "full-mode {uf}, dense {fit}");
-    let line = SectionKinematics { axis: 20.0, centroid: 20.0, rows: [vec![(1, U, 1.0)], vec![(1, W, 1.0)], vec![(1, THETA, -1.0)]] };
+    let line = SectionKinematics { axis: 20.0, height: 0.0, centroid: 20.0, rows: [vec![(1, U, 1.0)], vec![(1, W, 1.0)], vec![(1, THETA, -1.0)]] };
     let single = dense_divergence(&deck, &line, &model);
     println!("dense, single-line kinematics: U_d {single}");
     assert!((single / 118.58 - 1.0).abs() < 1e-4, "single-line kinematics on all unknowns: {single}");
@@ -240,7 +240,7 @@ const TABLE_DIVERGENCE: f64 = 0.01;
 fn tabulated_flat_plate_from_reduced_velocity_20_flutters_and_diverges_as_the_analytic_one() {
     let analytic = run_value(&seed(|_| {}));
     let ur: Vec<f64> = (0..40).map(|i| 20.0 * 5000f64.powf(i as f64 / 39.0)).collect();
-    let table = aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur);
+    let table = aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur).unwrap();
     let tabulated = run_value(&seed(|v| v["derivatives"] = json!({ "table": table })));
     let (ua, ut) = (analytic.flutter.critical_wind_speed.unwrap(), tabulated.flutter.critical_wind_speed.unwrap());
     println!("table from U/(f B) = 20: U_f {ut} (analytic {ua}), U_d {:?} (analytic {:?})", tabulated.flutter.divergence_wind_speed, analytic.flutter.divergence_wind_speed);
@@ -250,7 +250,7 @@ fn tabulated_flat_plate_from_reduced_velocity_20_flutters_and_diverges_as_the_an
     assert!((dt / da - 1.0).abs() < TABLE_DIVERGENCE, "table {dt}, analytic {da}");
     assert!(tabulated.warnings.iter().any(|w| w.contains("divergence speed") && w.contains("top row")), "{:?}", tabulated.warnings);
     // The plain hold has no static limit: no divergence speed, and the run says why.
-    let mut held = serde_json::to_value(aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur)).unwrap();
+    let mut held = serde_json::to_value(aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur).unwrap()).unwrap();
     held["extrapolation"] = json!("hold");
     let r = run_value(&seed(|v| v["derivatives"] = json!({ "table": held })));
     assert!(r.flutter.divergence_wind_speed.is_none());
@@ -270,7 +270,7 @@ fn tabulated_flat_plate_from_reduced_velocity_20_flutters_and_diverges_as_the_an
 #[test]
 fn a_branch_that_lost_its_root_does_not_take_another_branchs() {
     let ur: Vec<f64> = (0..40).map(|i| 1000f64.powf(i as f64 / 39.0)).collect();
-    let mut table = serde_json::to_value(aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur)).unwrap();
+    let mut table = serde_json::to_value(aero::tabulate_flat_plate(TheodorsenKind::Jones, &ur).unwrap()).unwrap();
     table["extrapolation"] = json!("hold");
     let r = run_value(&seed(|v| v["derivatives"] = json!({ "table": table })));
     assert_eq!(r.flutter.critical_branch, Some(4), "{:?}", r.warnings);

@@ -50,7 +50,7 @@ fn a_heave_sign_slip_moves_flutter_by_tens_of_percent() {
     let right = run("plate-section", |_| {}).flutter.critical_wind_speed.unwrap();
     let ur: Vec<f64> = (0..40).map(|i| 0.5 * 200f64.powf(i as f64 / 39.0)).collect();
     for flip in [["H2", "H3"], ["A1", "A4"]] {
-        let mut table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &ur);
+        let mut table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &ur).unwrap();
         for name in flip {
             for v in table.columns.get_mut(name).unwrap() {
                 *v = -*v;

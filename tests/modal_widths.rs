@@ -170,7 +170,7 @@ fn deck_on_two_widths_is_the_sum_of_two_half_decks() {
             let whole = model(30.0, sine_modes(0.0, 1000.0, 21), json!([{"from": 0.0, "to": 500.0, "width": B1}, {"from": 500.0, "to": 1000.0, "width": B2}]));
             let first = model(B1, sine_modes(0.0, 500.0, 11), json!([]));
             let second = model(B2, sine_modes(500.0, 1000.0, 11), json!([]));
-            let matrices = |m: &stripflutter::model::Model, b: f64| analysis::modal_model_matrices(m, m.modal.as_ref().unwrap(), u, b * omega / u).1;
+            let matrices = |m: &stripflutter::model::Model, b: f64| analysis::modal_model_matrices(m, m.modal.as_ref().unwrap(), u, b * omega / u).unwrap().1;
             let (w, a, b) = (matrices(&whole, 30.0), matrices(&first, B1), matrices(&second, B2));
             for k in [2, 3] {
                 let sum = &a[k] + &b[k];

@@ -89,7 +89,7 @@ impl DenseFull<'_> {
     fn aero(&self, wind_speed: f64, k: f64) -> (Matrix3<f64>, Matrix3<f64>) {
         let half = self.deck.deck.width / 2.0;
         let axis = (self.kinematics.axis - half) / half;
-        let d = aero::shift_pitch_axis(&aero::derivatives_at(&self.model.derivatives, k).0, axis);
+        let d = aero::shift_axis(&aero::derivatives_at(&self.model.derivatives, k).unwrap().0, [0.5 * axis, 0.0]).unwrap();
         aero::line_matrices(&d, self.model.air_density, wind_speed, self.deck.deck.width, k)
     }
 }
@@ -101,14 +101,14 @@ impl Aeroelastic for DenseFull<'_> {
     fn width(&self) -> f64 {
         self.deck.deck.width
     }
-    fn matrices(&self, wind_speed: f64, k: f64) -> Matrices {
+    fn matrices(&self, wind_speed: f64, k: f64) -> stripflutter::Result<Matrices> {
         let (ka, ca) = self.aero(wind_speed, k);
         let load = self.model.aero_load;
-        Matrices {
+        Ok(Matrices {
             mass: self.deck.mass_dense(),
             damping: &self.damping - dense_section_load(self.deck, &self.kinematics, &ca, load),
             stiffness: self.deck.stiffness_dense() - dense_section_load(self.deck, &self.kinematics, &ka, load),
-        }
+        })
     }
 }
 

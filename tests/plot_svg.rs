@@ -243,7 +243,7 @@ fn a_study_plot_marks_points_without_flutter_as_open_circles_at_the_top() {
 #[test]
 fn derivatives_plot_draws_one_curve_per_flat_plate_derivative() {
     use stripflutter::{aero, model::{Derivatives, TheodorsenKind}};
-    let curves = aero::derivative_curves(&Derivatives::Theodorsen(TheodorsenKind::Jones), 40);
+    let curves = aero::derivative_curves(&Derivatives::Theodorsen(TheodorsenKind::Jones), 40).unwrap();
     // The flat plate has exactly H1-H4 and A1-A4 (notes Sec. 5).
     let names: Vec<&str> = curves.columns.keys().map(String::as_str).collect();
     assert_eq!(names, ["A1", "A2", "A3", "A4", "H1", "H2", "H3", "H4"]);

@@ -84,6 +84,7 @@ fn non_finite_derivative_table_values_are_input_errors() {
         extrapolation: Default::default(),
         reduced_velocity: vec![1.0, 5.0, f64::INFINITY],
         columns: [("H1".to_string(), vec![0.0, f64::NAN, 1.0])].into_iter().collect(),
+        axis: None,
     };
     let mut m = base();
     m.derivatives = Derivatives::Table(table);

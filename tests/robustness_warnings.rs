@@ -84,7 +84,7 @@ fn derivative_table_not_covering_the_sweep() {
     // A flat-plate table over U/(f B) from 2 to 4 only: the sweep from 10 m/s reaches well
     // beyond it (U/(f B) = 150 / (0.1 * 40) = 37 near flutter), so it is extrapolated and said so,
     // with the critical point and the branches that left it.
-    let table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &[2.0, 3.0, 4.0]);
+    let table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &[2.0, 3.0, 4.0]).unwrap();
     let mut v = small();
     v["derivatives"] = json!({ "table": serde_json::to_value(&table).unwrap() });
     let (model, w) = analysis::parse(&v).unwrap();
@@ -100,7 +100,7 @@ fn derivative_table_not_covering_the_sweep() {
     );
     // A table covering the whole sweep gives no such warning.
     let wide: Vec<f64> = (0..=200).map(|i| 0.5 + 2.5 * i as f64).collect(); // 0.5 to 500.5
-    let table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &wide);
+    let table = stripflutter::aero::tabulate_flat_plate(stripflutter::model::TheodorsenKind::Jones, &wide).unwrap();
     v["derivatives"] = json!({ "table": serde_json::to_value(&table).unwrap() });
     let (model, _) = analysis::parse(&v).unwrap();
     let r = analysis::run(&model, &mut |_| true).unwrap();

@@ -4,7 +4,8 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::{derivatives_at, Derivatives, FlutterDerivatives, DERIVATIVE_NAMES};
+use super::{Derivatives, FlutterDerivatives, Source, DERIVATIVE_NAMES};
+use crate::error::Result;
 
 /// The derivatives of a source as curves against reduced velocity, for display.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -20,15 +21,16 @@ pub struct DerivativeCurves {
 pub const FLAT_PLATE_RANGE: (f64, f64) = (0.5, 40.0);
 
 /// `samples` (at least 2) points of every non-zero derivative of `src`, evaluated exactly as the
-/// sweep evaluates them ([`derivatives_at`] at `K = 2 pi / (U/(f B))`): over the table's own
-/// reduced velocities for a table, over [`FLAT_PLATE_RANGE`] (geometric spacing) for Theodorsen and quasi-steady.
-pub fn derivative_curves(src: &Derivatives, samples: usize) -> DerivativeCurves {
+/// sweep evaluates them ([`Source::at`] at `K = 2 pi / (U/(f B))`, about the source's own axis):
+/// over the table's own reduced velocities for a table, over [`FLAT_PLATE_RANGE`] (geometric
+/// spacing) for Theodorsen and quasi-steady. An invalid table is [`crate::Error::Invalid`] with
+/// its problems.
+pub fn derivative_curves(src: &Derivatives, samples: usize) -> Result<DerivativeCurves> {
     let samples = samples.max(2);
+    let source = Source::new(src)?;
     let (lo, hi) = match src {
-        Derivatives::Table(t) => match (t.reduced_velocity.first(), t.reduced_velocity.last()) {
-            (Some(&a), Some(&b)) if a.is_finite() && b.is_finite() && 0.0 < a && a < b => (a, b),
-            _ => return DerivativeCurves::default(),
-        },
+        // A checked table has at least 2 rows, increasing.
+        Derivatives::Table(t) => (t.reduced_velocity[0], t.reduced_velocity[t.reduced_velocity.len() - 1]),
         Derivatives::Theodorsen(_) | Derivatives::QuasiSteady(_) => FLAT_PLATE_RANGE,
     };
     let reduced_velocity: Vec<f64> = (0..samples)
@@ -40,10 +42,10 @@ pub fn derivative_curves(src: &Derivatives, samples: usize) -> DerivativeCurves 
             }
         })
         .collect();
-    let rows: Vec<FlutterDerivatives> = reduced_velocity
+    let rows = reduced_velocity
         .iter()
-        .map(|&ur| derivatives_at(src, 2.0 * std::f64::consts::PI / ur).0)
-        .collect();
+        .map(|&ur| source.at(2.0 * std::f64::consts::PI / ur).map(|d| d.0))
+        .collect::<std::result::Result<Vec<FlutterDerivatives>, _>>()?;
     let mut columns = BTreeMap::new();
     for (n, name) in DERIVATIVE_NAMES.iter().enumerate() {
         let values: Vec<f64> = rows
@@ -58,5 +60,5 @@ pub fn derivative_curves(src: &Derivatives, samples: usize) -> DerivativeCurves 
             columns.insert(name.to_string(), values);
         }
     }
-    DerivativeCurves { reduced_velocity, columns }
+    Ok(DerivativeCurves { reduced_velocity, columns })
 }

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::table::{DerivativeTable, Extrapolation, Interpolation, TableConvention, DERIVATIVE_NAMES};
 use super::theodorsen::theodorsen;
-use super::{FlutterDerivatives, TheodorsenKind};
+use super::{AeroError, FlutterDerivatives, TheodorsenKind};
 
 /// Smallest reduced frequency `K = B omega / U` used by [`flat_plate`]: smaller (and zero) values
 /// are raised to it, so that `H3 ~ 2 pi / K^2` stays finite (about `6e200`); the products
@@ -36,15 +36,15 @@ pub const FLAT_PLATE_K_MIN: f64 = 1e-100;
 ///
 /// The formulas are evaluated in powers of `1/K`, so `K = +inf` gives the finite limits
 /// (`H4 = pi/2`, `A3 = pi/64`, the rest `0`). `K` below [`FLAT_PLATE_K_MIN`] (zero included) is
-/// raised to it; negative `K` is taken as `|K|` (the derivatives are defined for `omega > 0`);
-/// `NaN` gives all-zero derivatives. Never `NaN`.
-pub fn flat_plate(kind: TheodorsenKind, reduced_frequency: f64) -> FlutterDerivatives {
+/// raised to it; negative `K` is taken as `|K|` (the derivatives are defined for `omega > 0`).
+/// `K = NaN` has no derivatives: an error carrying it ([`AeroError::ReducedFrequency`]). Never `NaN`.
+pub fn flat_plate(kind: TheodorsenKind, reduced_frequency: f64) -> Result<FlutterDerivatives, AeroError> {
     use std::f64::consts::PI;
     if reduced_frequency.is_nan() {
-        return FlutterDerivatives::default();
+        return Err(AeroError::ReducedFrequency(reduced_frequency));
     }
     let kk = reduced_frequency.abs().max(FLAT_PLATE_K_MIN);
-    let (f, g) = theodorsen(kind, 0.5 * kk);
+    let (f, g) = theodorsen(kind, 0.5 * kk)?;
     let ki = 1.0 / kk; // 0 at K = inf
     let ki2 = ki * ki;
     let mut d = FlutterDerivatives::default();
@@ -56,28 +56,34 @@ pub fn flat_plate(kind: TheodorsenKind, reduced_frequency: f64) -> FlutterDeriva
     d.a[1] = -0.125 * PI * (1.0 - f) * ki + 0.5 * PI * g * ki2;
     d.a[2] = 0.5 * PI * f * ki2 - 0.125 * PI * g * ki + PI / 64.0;
     d.a[3] = 0.5 * PI * g * ki;
-    d
+    Ok(d)
 }
 
-/// A `this_tool`, `monotone_cubic` table (reduced-coefficient extrapolation) of the flat-plate derivatives H1-H4, A1-A4 at the given
-/// reduced velocities `U/(f B)` (`K = 2 pi / (U/(f B))`), e.g. to feed tabulated derivatives back
-/// through the flutter solver. The velocities should be positive and increasing (see
-/// [`DerivativeTable::validate`]).
-pub fn tabulate_flat_plate(kind: TheodorsenKind, reduced_velocities: &[f64]) -> DerivativeTable {
-    let rows: Vec<FlutterDerivatives> = reduced_velocities
-        .iter()
-        .map(|&ur| flat_plate(kind, 2.0 * std::f64::consts::PI / ur))
-        .collect();
-    let mut columns = BTreeMap::new();
-    for i in 0..4 {
-        columns.insert(DERIVATIVE_NAMES[i].to_string(), rows.iter().map(|d| d.h[i]).collect());
-        columns.insert(DERIVATIVE_NAMES[6 + i].to_string(), rows.iter().map(|d| d.a[i]).collect());
-    }
-    DerivativeTable {
+/// A `this_tool`, `monotone_cubic` table (reduced-coefficient extrapolation, no `axis`: about
+/// mid-width) of the flat-plate derivatives H1-H4, A1-A4 at the given reduced velocities
+/// `U/(f B)` (`K = 2 pi / (U/(f B))`), e.g. to feed tabulated derivatives back through the flutter
+/// solver. The velocities must be finite, positive and increasing: else the problems of
+/// [`DerivativeTable::validate`], as [`crate::Error::Invalid`].
+pub fn tabulate_flat_plate(kind: TheodorsenKind, reduced_velocities: &[f64]) -> crate::Result<DerivativeTable> {
+    let mut table = DerivativeTable {
         convention: TableConvention::ThisTool,
         interpolation: Interpolation::MonotoneCubic,
         extrapolation: Extrapolation::Reduced,
         reduced_velocity: reduced_velocities.to_vec(),
-        columns,
+        columns: BTreeMap::new(),
+        axis: None,
+    };
+    let problems = table.validate();
+    if !problems.is_empty() {
+        return Err(crate::Error::Invalid(problems));
     }
+    let rows = reduced_velocities
+        .iter()
+        .map(|&ur| flat_plate(kind, 2.0 * std::f64::consts::PI / ur))
+        .collect::<Result<Vec<FlutterDerivatives>, AeroError>>()?;
+    for i in 0..4 {
+        table.columns.insert(DERIVATIVE_NAMES[i].to_string(), rows.iter().map(|d| d.h[i]).collect());
+        table.columns.insert(DERIVATIVE_NAMES[6 + i].to_string(), rows.iter().map(|d| d.a[i]).collect());
+    }
+    Ok(table)
 }

@@ -21,8 +21,12 @@
 //! * Quasi-steady derivatives from the static coefficients `C_D`, `C_L`, `C_M`, their slopes and
 //!   the depth ratio `D/B` ([`quasi_steady`]).
 //!
-//! [`shift_pitch_axis`] moves derivatives from mid-width to another pitch axis (the section
-//! model's elastic axis), [`line_matrices`] turns them into stiffness and damping per unit length.
+//! A [`Source`] is the model's source made ready to evaluate (a table checked once); every
+//! evaluation that cannot be done (a reduced frequency that is not a number, an axis offset that
+//! is not finite) is an [`AeroError`] naming the value, never a substitute. [`shift_axis`] moves
+//! derivatives from the axis they are given about (mid-width, or a table's `axis`) to the model's
+//! axis, horizontally and vertically; [`line_matrices`] turns them into stiffness and damping per
+//! unit length.
 
 pub mod bessel;
 pub mod curves;
@@ -35,12 +39,13 @@ pub mod theodorsen;
 pub use curves::{derivative_curves, DerivativeCurves};
 pub use flat_plate::{flat_plate, tabulate_flat_plate};
 pub use quasi_steady::{quasi_steady, StaticCoefficients, QUASI_STEADY_PATH};
-pub use table::{DerivativeTable, Extrapolation, Interpolation, TableConvention, DERIVATIVE_NAMES, TABLE_PATH};
+pub use table::{DerivativeTable, Extrapolation, Interpolation, Table, TableConvention, DERIVATIVE_NAMES, TABLE_PATH};
 pub use theodorsen::theodorsen;
 
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
+use crate::error::{Error, Result};
 use crate::fields::Choice;
 
 /// Flutter derivatives at one reduced frequency, in this tool's convention (h up, p downwind,
@@ -88,44 +93,157 @@ impl Default for Derivatives {
     }
 }
 
-/// Derivatives about a pitch axis `a` half-widths behind mid-width (Theodorsen's `a`, positive
-/// downwind), from derivatives about mid-width.
+/// Why derivatives could not be evaluated: each case carries the value that could not be used.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AeroError {
+    /// The reduced frequency `K = B omega / U` [-] is not a number.
+    ReducedFrequency(f64),
+    /// The reduced velocity `U/(f B)` [-] at which a table was read is not a number.
+    ReducedVelocity(f64),
+    /// Theodorsen's function has no value at this half-chord reduced frequency `k = K/2` [-]
+    /// (not a number, or its Bessel functions do not exist there).
+    Theodorsen(f64),
+    /// The offset `[e_x / B, e_z / B]` [-] from the derivatives' axis to the model's is not finite.
+    AxisOffset([f64; 2]),
+}
+
+impl std::fmt::Display for AeroError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AeroError::ReducedFrequency(k) => {
+                write!(f, "the reduced frequency K = B omega / U is {k}: no flutter derivatives there")
+            }
+            AeroError::ReducedVelocity(v) => {
+                write!(f, "the reduced velocity U/(f B) is {v}: derivatives.table cannot be read there")
+            }
+            AeroError::Theodorsen(k) => {
+                write!(f, "Theodorsen's function C(k) has no value at k = K/2 = {k}")
+            }
+            AeroError::AxisOffset([x, z]) => write!(
+                f,
+                "the offset from the derivatives' axis to the model's axis is not finite \
+                 (e_x/B = {x}, e_z/B = {z}): the derivatives cannot be moved there"
+            ),
+        }
+    }
+}
+
+impl AeroError {
+    /// The failure as an [`Error`] of the step that evaluated the derivatives, e.g.
+    /// `aerodynamic forces at U = 40 m/s`.
+    pub fn at(self, step: impl Into<String>) -> Error {
+        Error::numerical(step, self.to_string())
+    }
+}
+
+impl From<AeroError> for Error {
+    fn from(e: AeroError) -> Error {
+        e.at("aerodynamic derivatives")
+    }
+}
+
+/// Derivatives about another axis: `offset = [e_x / B, e_z / B]`, with `e = (x_r - x_t, z_r - z_t)`
+/// from the axis `(x_t, z_t)` the derivatives are given about (a table's `axis`, mid-width for the
+/// other sources) to the model's axis `(x_r, z_r)`, in the section's coordinates (`x` downwind
+/// across the section, `z` up), `B` the width.
 ///
-/// With `b = B/2`, the heave of mid-width is `h_mid = h + a b alpha` (a nose-up rotation about an
-/// axis behind mid-width lifts mid-width) and the moment about the axis is
-/// `M_axis = M_mid + a b L` (lift acting ahead of the axis pitches nose-up); drag acts at the axis
-/// height and sway is unchanged. Writing the forces with complex coefficients
-/// `L = 1/2 rho U^2 K^2 [(H4 + i H1) h + B (H3 + i H2) alpha + (H6 + i H5) p]` (and likewise `M`
-/// with `A`, `D` with `P`) and substituting, with `s = a/2`:
+/// Rigid section, notes Sec. 1: `h` up, `alpha` nose-up (the leading edge rises), `p` downwind.
+/// A nose-up rotation about the model's axis moves a point `(x, z)` by
+/// `alpha (z - z_r, -(x - x_r))`, so the motion of the derivatives' axis is
 ///
 /// ```text
-/// H2' = H2 + s H1      H3' = H3 + s H4      (H1, H4, H5, H6 unchanged)
-/// A1' = A1 + s H1      A4' = A4 + s H4      A5' = A5 + s H5      A6' = A6 + s H6
-/// A2' = A2 + s (H2 + A1) + s^2 H1           A3' = A3 + s (H3 + A4) + s^2 H4
-/// P2' = P2 + s P5      P3' = P3 + s P6      (P1, P4, P5, P6 unchanged)
+/// p_t = p - e_z alpha,    h_t = h + e_x alpha,    alpha_t = alpha,    i.e.  q_t = T q,
+/// T = [[1, 0, -e_z], [0, 1, e_x], [0, 0, 1]]   on (p, h, alpha)
 /// ```
 ///
-/// The result is in the same form, with `h` the heave of the axis and `M` the moment about it,
-/// so [`line_matrices`] applies unchanged. `a = 0` returns the input. A non-finite `a` returns the
-/// input unchanged (callers validate `section.elastic_axis`).
-pub fn shift_pitch_axis(d: &FlutterDerivatives, a: f64) -> FlutterDerivatives {
-    if !a.is_finite() {
-        return *d;
+/// and, by virtual work (`D dp_t + L dh_t + M_t dalpha = (T^T (D, L, M_t)) . dq`), the forces
+/// about the model's axis are `D`, `L` and `M = M_t + e_x L - e_z D`: the moment gains the lift
+/// times the horizontal offset (lift ahead of the axis pitches nose-up) and loses the drag times
+/// the vertical one (drag below the axis pitches nose-down). The line matrices of
+/// [`line_matrices`] therefore become `K' = T^T K T`, `C' = T^T C T`; written out in the
+/// derivatives, with `s_x = e_x / B`, `s_z = e_z / B` (the stiffness row; the damping row is the
+/// same with `H1 H2 H5 A1 A2 A5 P1 P2 P5` for `H4 H3 H6 A4 A3 A6 P4 P3 P6`):
+///
+/// ```text
+/// H3' = H3 + s_x H4 - s_z H6                 P3' = P3 + s_x P6 - s_z P4
+/// A4' = A4 + s_x H4 - s_z P6                 A6' = A6 + s_x H6 - s_z P4
+/// A3' = A3 + s_x (H3 + A4) - s_z (A6 + P3) + s_x^2 H4 + s_z^2 P4 - s_x s_z (H6 + P6)
+/// H2' = H2 + s_x H1 - s_z H5                 P2' = P2 + s_x P5 - s_z P1
+/// A1' = A1 + s_x H1 - s_z P5                 A5' = A5 + s_x H5 - s_z P1
+/// A2' = A2 + s_x (H2 + A1) - s_z (A5 + P2) + s_x^2 H1 + s_z^2 P1 - s_x s_z (H5 + P5)
+/// (H1, H4, H5, H6, P1, P4, P5, P6 unchanged)
+/// ```
+///
+/// Translations compose (`T(e) T(f) = T(e + f)`), so this is the horizontal shift followed by the
+/// vertical one, each in closed form; a zero component leaves the derivatives bit for bit as they
+/// are. The horizontal shift with `s_x = a/2` is Theodorsen's pitch axis `a` half-widths behind
+/// mid-width (checked against Scanlan's general-axis flat plate in `tests/aero_flat_plate.rs`; the
+/// whole map against `T^T K T` in `tests/aero_axis.rs`). A non-finite offset is an error.
+pub fn shift_axis(d: &FlutterDerivatives, offset: [f64; 2]) -> std::result::Result<FlutterDerivatives, AeroError> {
+    let [sx, sz] = offset;
+    if !sx.is_finite() || !sz.is_finite() {
+        return Err(AeroError::AxisOffset(offset));
     }
-    let s = 0.5 * a;
-    let (h, am, p) = (&d.h, &d.a, &d.p);
     let mut out = *d;
-    out.h[1] = h[1] + s * h[0];
-    out.h[2] = h[2] + s * h[3];
-    out.a[0] = am[0] + s * h[0];
-    out.a[3] = am[3] + s * h[3];
-    out.a[4] = am[4] + s * h[4];
-    out.a[5] = am[5] + s * h[5];
-    out.a[1] = am[1] + s * (h[1] + am[0]) + s * s * h[0];
-    out.a[2] = am[2] + s * (h[2] + am[3]) + s * s * h[3];
-    out.p[1] = p[1] + s * p[4];
-    out.p[2] = p[2] + s * p[5];
-    out
+    if sx != 0.0 {
+        let (h, am, p) = (&d.h, &d.a, &d.p);
+        let s = sx;
+        out.h[1] = h[1] + s * h[0];
+        out.h[2] = h[2] + s * h[3];
+        out.a[0] = am[0] + s * h[0];
+        out.a[3] = am[3] + s * h[3];
+        out.a[4] = am[4] + s * h[4];
+        out.a[5] = am[5] + s * h[5];
+        out.a[1] = am[1] + s * (h[1] + am[0]) + s * s * h[0];
+        out.a[2] = am[2] + s * (h[2] + am[3]) + s * s * h[3];
+        out.p[1] = p[1] + s * p[4];
+        out.p[2] = p[2] + s * p[5];
+    }
+    if sz != 0.0 {
+        let d = out;
+        let (h, am, p) = (&d.h, &d.a, &d.p);
+        let s = sz;
+        out.h[1] = h[1] - s * h[4];
+        out.h[2] = h[2] - s * h[5];
+        out.a[0] = am[0] - s * p[4];
+        out.a[3] = am[3] - s * p[5];
+        out.a[4] = am[4] - s * p[0];
+        out.a[5] = am[5] - s * p[3];
+        out.a[1] = am[1] - s * (am[4] + p[1]) + s * s * p[0];
+        out.a[2] = am[2] - s * (am[5] + p[2]) + s * s * p[3];
+        out.p[1] = p[1] - s * p[0];
+        out.p[2] = p[2] - s * p[3];
+    }
+    Ok(out)
+}
+
+/// The model's reference axis, where the analysis measures heave and takes moments: `offset`
+/// half-widths behind mid-width (Theodorsen's `a`), mid-width at `mid_width` and the axis at
+/// height `height` in the section's coordinates. Derivatives given about mid-width at the height
+/// of this axis (every source but a table with an `axis`) are moved to it by `[a/2, 0]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reference {
+    /// Axis behind mid-width a [half-widths]
+    pub offset: f64,
+    /// Mid-width x_c [m] in the section's coordinates (`None`: `B/2`, for section and modal
+    /// models, whose `x` runs from the leading edge over the width B being evaluated).
+    pub mid_width: Option<f64>,
+    /// Height of the axis z_r [m] in the section's coordinates (0 for flat decks, sections and
+    /// modal models).
+    pub height: f64,
+}
+
+impl Reference {
+    /// The offset `[s_x, s_z]` of [`shift_axis`] from derivatives given about `axis` (`[x_t, z_t]`
+    /// [m], `None`: mid-width at this axis' height) to this axis, for width `B` [m]:
+    /// `s_x = a/2 - (x_t - x_c)/B`, `s_z = -(z_t - z_r)/B` (`x_r - x_c = a B/2`). Without a
+    /// table axis, `[a/2, 0]` exactly.
+    pub fn offset_from(&self, axis: Option<[f64; 2]>, width: f64) -> [f64; 2] {
+        let across = 0.5 * self.offset;
+        let Some([xt, zt]) = axis else { return [across, 0.0] };
+        let mid = self.mid_width.unwrap_or(0.5 * width);
+        [across - (xt - mid) / width, -(zt - self.height) / width]
+    }
 }
 
 /// Aerodynamic stiffness and damping per unit length on `(p, h, alpha)` (notes Sec. 6): forces
@@ -159,27 +277,73 @@ pub fn line_matrices(
     (k, cm)
 }
 
-/// Flutter derivatives in this tool's convention at `K = B omega / U`, from the model's source,
-/// with a warning (not printed) when a table had to be extrapolated, was invalid, or the
-/// frequency was unusable.
-///
-/// Theodorsen: [`flat_plate`], quasi-steady: [`quasi_steady`] (never a warning). Table: evaluated
-/// at `U/(f B) = 2 pi / |K|` ([`DerivativeTable::at`]); `K = 0` means `U/(f B) = inf`, i.e. the
-/// last row held, with a warning.
-pub fn derivatives_at(
-    src: &Derivatives,
-    reduced_frequency: f64,
-) -> (FlutterDerivatives, Option<String>) {
-    match src {
-        Derivatives::Theodorsen(kind) => (flat_plate(*kind, reduced_frequency), None),
-        Derivatives::QuasiSteady(c) => (quasi_steady(c, reduced_frequency), None),
-        Derivatives::Table(table) => {
-            let ur = if reduced_frequency == 0.0 {
-                f64::INFINITY
-            } else {
-                2.0 * std::f64::consts::PI / reduced_frequency.abs()
-            };
-            table.at(ur)
+/// A source of derivatives ready to be evaluated: a measured table checked once, when the
+/// source is built ([`Source::new`], [`table::Table`]), never again per evaluation.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Source<'a> {
+    /// Thin flat plate from Theodorsen's function.
+    Theodorsen(TheodorsenKind),
+    /// A checked measured table.
+    Table(table::Table<'a>),
+    /// Quasi-steady derivatives from static coefficients.
+    QuasiSteady(&'a StaticCoefficients),
+}
+
+impl<'a> Source<'a> {
+    /// The model's source, a table checked by [`DerivativeTable::validate`]: its problems are
+    /// [`Error::Invalid`], with their paths.
+    pub fn new(src: &'a Derivatives) -> Result<Source<'a>> {
+        Ok(match src {
+            Derivatives::Theodorsen(kind) => Source::Theodorsen(*kind),
+            Derivatives::Table(t) => Source::Table(t.checked()?),
+            Derivatives::QuasiSteady(c) => Source::QuasiSteady(c),
+        })
+    }
+
+    /// Where the source's moment is taken, `[x, z]` [m] in the section's coordinates: a table's
+    /// `axis`; `None` (mid-width, at the model's axis height) for a table without one and for the
+    /// other sources.
+    pub fn axis(&self) -> Option<[f64; 2]> {
+        match self {
+            Source::Table(t) => t.axis(),
+            Source::Theodorsen(_) | Source::QuasiSteady(_) => None,
         }
     }
+
+    /// Flutter derivatives in this tool's convention at `K = B omega / U`, about the source's own
+    /// axis, with a warning (not printed) when a table had to be extrapolated.
+    ///
+    /// Theodorsen: [`flat_plate`], quasi-steady: [`quasi_steady`] (never a warning). Table: read
+    /// at `U/(f B) = 2 pi / |K|` ([`table::Table::at`]); `K = 0` means `U/(f B) = inf`, i.e. the
+    /// last row held, with a warning. A `K` that is not a number is an error.
+    pub fn at(&self, reduced_frequency: f64) -> std::result::Result<(FlutterDerivatives, Option<String>), AeroError> {
+        if reduced_frequency.is_nan() {
+            return Err(AeroError::ReducedFrequency(reduced_frequency));
+        }
+        match self {
+            Source::Theodorsen(kind) => Ok((flat_plate(*kind, reduced_frequency)?, None)),
+            Source::QuasiSteady(c) => Ok((quasi_steady(c, reduced_frequency)?, None)),
+            Source::Table(table) => {
+                let ur = if reduced_frequency == 0.0 {
+                    f64::INFINITY
+                } else {
+                    2.0 * std::f64::consts::PI / reduced_frequency.abs()
+                };
+                table.at(ur)
+            }
+        }
+    }
+
+    /// The derivatives at `K` about the model's axis `reference` for width `B` [m]: [`Source::at`]
+    /// moved by [`shift_axis`] with [`Reference::offset_from`] the source's [`Source::axis`].
+    pub fn about(&self, reference: &Reference, width: f64, reduced_frequency: f64) -> std::result::Result<FlutterDerivatives, AeroError> {
+        let (d, _) = self.at(reduced_frequency)?;
+        shift_axis(&d, reference.offset_from(self.axis(), width))
+    }
+}
+
+/// [`Source::at`] of the model's source, checked for this one evaluation (a table's problems are
+/// [`Error::Invalid`]); for many evaluations build the [`Source`] once.
+pub fn derivatives_at(src: &Derivatives, reduced_frequency: f64) -> Result<(FlutterDerivatives, Option<String>)> {
+    Ok(Source::new(src)?.at(reduced_frequency)?)
 }

@@ -39,7 +39,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::FlutterDerivatives;
+use super::{AeroError, FlutterDerivatives};
 
 /// JSON path of the quasi-steady source inside the model, used in field errors.
 pub const QUASI_STEADY_PATH: &str = "derivatives.quasi_steady";
@@ -84,12 +84,12 @@ fn default_moment() -> f64 {
 }
 
 /// Quasi-steady derivatives at `K = B omega / U` (module docs). `K` below
-/// [`QUASI_STEADY_K_MIN`] (zero included) is raised to it; negative `K` is taken as `|K|`; `NaN`
-/// gives all-zero derivatives.
-pub fn quasi_steady(c: &StaticCoefficients, reduced_frequency: f64) -> FlutterDerivatives {
+/// [`QUASI_STEADY_K_MIN`] (zero included) is raised to it; negative `K` is taken as `|K|`;
+/// `K = NaN` is an error carrying it ([`AeroError::ReducedFrequency`]).
+pub fn quasi_steady(c: &StaticCoefficients, reduced_frequency: f64) -> Result<FlutterDerivatives, AeroError> {
     let mut d = FlutterDerivatives::default();
     if reduced_frequency.is_nan() {
-        return d;
+        return Err(AeroError::ReducedFrequency(reduced_frequency));
     }
     let k = reduced_frequency.abs().max(QUASI_STEADY_K_MIN);
     let (ki, ki2) = (1.0 / k, 1.0 / (k * k));
@@ -103,5 +103,5 @@ pub fn quasi_steady(c: &StaticCoefficients, reduced_frequency: f64) -> FlutterDe
     d.p[0] = -2.0 * r * c.drag * ki;
     d.p[2] = r * c.drag_slope * ki2;
     d.p[4] = (c.lift - r * c.drag_slope) * ki;
-    d
+    Ok(d)
 }

@@ -27,7 +27,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::FlutterDerivatives;
+use super::{AeroError, FlutterDerivatives};
 use crate::error::{Error, FieldError, Result};
 use crate::fields::Choice;
 
@@ -194,6 +194,12 @@ pub struct DerivativeTable {
     pub reduced_velocity: Vec<f64>,
     /// Derivative columns by name (`H1`..`P6`), one value per row.
     pub columns: BTreeMap<String, Vec<f64>>,
+    /// Where the table's moment was measured, `[x, z]` [m] in the section's coordinates (`x`
+    /// across, downwind; `z` up; see [`super::Reference`]); `None`: mid-width, at the height of
+    /// the model's axis. The derivatives are moved from there to the model's axis
+    /// ([`super::shift_axis`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axis: Option<Vec<f64>>,
 }
 
 /// What the JSON may hold: either `csv` or `reduced_velocity` + `columns`.
@@ -211,6 +217,8 @@ struct TableInput {
     reduced_velocity: Option<Vec<f64>>,
     #[serde(default)]
     columns: Option<BTreeMap<String, Vec<f64>>>,
+    #[serde(default)]
+    axis: Option<Vec<f64>>,
 }
 
 impl TryFrom<TableInput> for DerivativeTable {
@@ -228,6 +236,7 @@ impl TryFrom<TableInput> for DerivativeTable {
                 })?;
                 table.interpolation = t.interpolation;
                 table.extrapolation = t.extrapolation;
+                table.axis = t.axis;
                 Ok(table)
             }
             (None, Some(reduced_velocity)) => Ok(DerivativeTable {
@@ -236,6 +245,7 @@ impl TryFrom<TableInput> for DerivativeTable {
                 extrapolation: t.extrapolation,
                 reduced_velocity,
                 columns: t.columns.unwrap_or_default(),
+                axis: t.axis,
             }),
             (None, None) => {
                 Err(format!("{TABLE_PATH}: needs `reduced_velocity` (with `columns`) or `csv`"))
@@ -400,6 +410,7 @@ impl DerivativeTable {
             extrapolation: Extrapolation::Reduced,
             reduced_velocity,
             columns,
+            axis: None,
         };
         if errors.is_empty() {
             errors = table.validate();
@@ -415,7 +426,8 @@ impl DerivativeTable {
     /// rows; a reduced velocity that is not finite, not positive, or not above the previous one
     /// (`reduced_velocity[i]`); an unknown column name (`columns.H9`); a column whose length
     /// differs from `reduced_velocity` (`columns.H1`); a value that is not finite
-    /// (`columns.H1[i]`). Empty when the table is valid.
+    /// (`columns.H1[i]`); an `axis` that is not two finite numbers (`axis`, `axis[i]`). Empty when
+    /// the table is valid.
     pub fn validate(&self) -> Vec<FieldError> {
         let mut errors = Vec::new();
         let n = self.reduced_velocity.len();
@@ -427,7 +439,6 @@ impl DerivativeTable {
             ));
         }
         for (i, &v) in self.reduced_velocity.iter().enumerate() {
-            // Formatted only for a problem: `at` validates on every evaluation.
             let path = || format!("{TABLE_PATH}.reduced_velocity[{i}]");
             if !v.is_finite() {
                 errors.push(FieldError::new(path(), v, "must be a finite number"));
@@ -470,7 +481,38 @@ impl DerivativeTable {
                 }
             }
         }
+        if let Some(axis) = &self.axis {
+            if axis.len() != 2 {
+                errors.push(FieldError::new(
+                    format!("{TABLE_PATH}.axis"),
+                    format!("{} numbers", axis.len()),
+                    "must be [x, z]: where across the section and at what height the moment was measured [m]",
+                ));
+            }
+            for (i, &v) in axis.iter().enumerate() {
+                if !v.is_finite() {
+                    errors.push(FieldError::new(format!("{TABLE_PATH}.axis[{i}]"), v, "must be a finite number"));
+                }
+            }
+        }
         errors
+    }
+
+    /// The table checked once, ready to evaluate ([`Table`]): every problem of
+    /// [`DerivativeTable::validate`] as [`Error::Invalid`].
+    pub fn checked(&self) -> Result<Table<'_>> {
+        let problems = self.validate();
+        if !problems.is_empty() {
+            return Err(Error::Invalid(problems));
+        }
+        let mut columns: [Option<&[f64]>; 18] = [None; 18];
+        for (name, values) in &self.columns {
+            if let Some(i) = DERIVATIVE_NAMES.iter().position(|n| n == name) {
+                columns[i] = Some(values);
+            }
+        }
+        let axis = self.axis.as_ref().map(|a| [a[0], a[1]]);
+        Ok(Table { table: self, columns, axis })
     }
 
     /// The same table with its values in this tool's convention (signs flipped per
@@ -486,32 +528,39 @@ impl DerivativeTable {
         out.convention = TableConvention::ThisTool;
         out
     }
+}
+
+/// A [`DerivativeTable`] that has passed [`DerivativeTable::validate`] (built only by
+/// [`DerivativeTable::checked`]): at least 2 rows, finite increasing reduced velocities, one
+/// finite value per row in each known column, a finite `axis`. Evaluation relies on that and
+/// checks nothing more; the columns are found by name once, here.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table<'a> {
+    table: &'a DerivativeTable,
+    /// Column values in [`DERIVATIVE_NAMES`] order (`None`: not in the table, zero).
+    columns: [Option<&'a [f64]>; 18],
+    axis: Option<[f64; 2]>,
+}
+
+impl Table<'_> {
+    /// Where the table's moment was measured, `[x, z]` [m] (`None`: mid-width, at the model's
+    /// axis height).
+    pub fn axis(&self) -> Option<[f64; 2]> {
+        self.axis
+    }
 
     /// Derivatives in this tool's convention at reduced velocity `U/(f B)`, with a warning when
-    /// it lies outside the table (then extrapolated, module docs) or the table is invalid (then
-    /// all zero). An infinite reduced velocity (`K = 0`) holds the last row: the forces carry the
-    /// factor `K` anyway.
-    pub fn at(&self, reduced_velocity: f64) -> (FlutterDerivatives, Option<String>) {
-        let problems = self.validate();
-        if !problems.is_empty() {
-            let list: Vec<String> = problems.iter().map(|e| e.to_string()).collect();
-            return (
-                FlutterDerivatives::default(),
-                Some(format!(
-                    "invalid derivative table, derivatives taken as zero: {}",
-                    list.join("; ")
-                )),
-            );
-        }
+    /// it lies outside the table (then extrapolated, module docs). An infinite reduced velocity
+    /// (`K = 0`) holds the last row: the forces carry the factor `K` anyway. A reduced velocity
+    /// that is not a number is an error carrying it.
+    pub fn at(&self, reduced_velocity: f64) -> std::result::Result<(FlutterDerivatives, Option<String>), AeroError> {
         if reduced_velocity.is_nan() {
-            return (
-                FlutterDerivatives::default(),
-                Some("reduced velocity U/(f B) is NaN: derivatives taken as zero".to_string()),
-            );
+            return Err(AeroError::ReducedVelocity(reduced_velocity));
         }
-        let x = &self.reduced_velocity;
+        let t = self.table;
+        let x = &t.reduced_velocity;
         let (lo, hi) = (x[0], x[x.len() - 1]);
-        let how = match (self.extrapolation, reduced_velocity.is_finite()) {
+        let how = match (t.extrapolation, reduced_velocity.is_finite()) {
             (Extrapolation::Reduced, true) => "reduced coefficients held",
             _ => "end row held",
         };
@@ -523,19 +572,22 @@ impl DerivativeTable {
             None
         };
         let mut d = FlutterDerivatives::default();
-        for (name, values) in &self.columns {
-            let Some(i) = DERIVATIVE_NAMES.iter().position(|n| n == name) else { continue };
-            let v = self.convention.sign(i) * self.value(values, reduced_power(i), reduced_velocity);
+        for (i, values) in self.columns.iter().enumerate() {
+            let Some(values) = values else { continue };
+            let v = t.convention.sign(i) * t.value(values, reduced_power(i), reduced_velocity);
             match i / 6 {
                 0 => d.h[i % 6] = v,
                 1 => d.a[i % 6] = v,
                 _ => d.p[i % 6] = v,
             }
         }
-        (d, warning)
+        Ok((d, warning))
     }
+}
 
-    /// One column at reduced velocity `ur` (not NaN), `n` the power of its reduced coefficient.
+impl DerivativeTable {
+    /// One column at reduced velocity `ur` (not NaN), `n` the power of its reduced coefficient;
+    /// the table valid ([`Table`]).
     fn value(&self, values: &[f64], n: i32, ur: f64) -> f64 {
         let x = &self.reduced_velocity;
         let (lo, hi) = (x[0], x[x.len() - 1]);

@@ -3,7 +3,7 @@
 //! (the paper's Eq. 54-55).
 
 use super::bessel;
-use super::TheodorsenKind;
+use super::{AeroError, TheodorsenKind};
 
 /// Above this half-chord reduced frequency `C(k)` is taken from Hankel's factors `P`, `Q`, below it
 /// from libm's Bessel functions. At 20 both are good to rounding (measured: `1e-16` absolute);
@@ -38,38 +38,42 @@ const K_TINY: f64 = 1e-300;
 ///
 /// Special arguments (never `NaN`): `k = 0` gives `C = 1` (steady flow); `k = +-inf` gives
 /// `C = 1/2`; negative `k` gives the complex conjugate `C(-k) = conj C(k)` (the indicial response
-/// is real, so its transform has this symmetry; `F` even, `G` odd); `NaN` gives `C = 1`, as `k = 0`
-/// (callers validate their frequencies; this only keeps a stray `NaN` from spreading).
-pub fn theodorsen(kind: TheodorsenKind, k: f64) -> (f64, f64) {
-    if k.is_nan() || k == 0.0 {
-        return (1.0, 0.0);
+/// is real, so its transform has this symmetry; `F` even, `G` odd). `k = NaN` has no value: an
+/// error carrying it ([`AeroError::Theodorsen`]), as is a `k` where the Bessel functions do not
+/// exist (none for finite `k > 0`).
+pub fn theodorsen(kind: TheodorsenKind, k: f64) -> Result<(f64, f64), AeroError> {
+    if k.is_nan() {
+        return Err(AeroError::Theodorsen(k));
+    }
+    if k == 0.0 {
+        return Ok((1.0, 0.0));
     }
     if k < 0.0 {
-        let (f, g) = theodorsen(kind, -k);
-        return (f, -g);
+        let (f, g) = theodorsen(kind, -k)?;
+        return Ok((f, -g));
     }
     if k.is_infinite() {
-        return (0.5, 0.0);
+        return Ok((0.5, 0.0));
     }
     match kind {
         TheodorsenKind::Jones => {
             let (f1, g1) = jones_term(0.0455, k);
             let (f2, g2) = jones_term(0.3, k);
-            (1.0 - 0.165 * f1 - 0.335 * f2, -(0.165 * g1 + 0.335 * g2))
+            Ok((1.0 - 0.165 * f1 - 0.335 * f2, -(0.165 * g1 + 0.335 * g2)))
         }
         TheodorsenKind::Exact => {
             if k < K_TINY {
-                return (1.0, 0.0);
+                return Ok((1.0, 0.0));
             }
             if k <= HANKEL_FROM {
                 // k > 0 and finite here, so the Bessel functions exist.
                 let bessel = (bessel::bessel_j0(k), bessel::bessel_j1(k), bessel::bessel_y0(k), bessel::bessel_y1(k));
-                let (Some(j0), Some(j1), Some(y0), Some(y1)) = bessel else { return (1.0, 0.0) };
-                complex_div((j1, -y1), (j1 + y0, j0 - y1))
+                let (Some(j0), Some(j1), Some(y0), Some(y1)) = bessel else { return Err(AeroError::Theodorsen(k)) };
+                Ok(complex_div((j1, -y1), (j1 + y0, j0 - y1)))
             } else {
                 let (p0, q0) = bessel::hankel_pq(0.0, k);
                 let (p1, q1) = bessel::hankel_pq(1.0, k);
-                complex_div((p1, -q1), (p1 + p0, -(q1 + q0)))
+                Ok(complex_div((p1, -q1), (p1 + p0, -(q1 + q0))))
             }
         }
     }

@@ -12,7 +12,8 @@ use super::*;
 /// complex LU ([`crate::linalg::banded::ComplexBandLu`], `~ n kd^2`) or, with a kept factorisation,
 /// a banded solve (`~ n kd`); nothing of size `n x n` is formed.
 pub(super) struct FullSystem<'a> {
-    pub(super) model: &'a Model,
+    /// The self-excited forces about the reference axis.
+    pub(super) forces: Forces<'a>,
     pub(super) deck: &'a DeckModel,
     /// Rayleigh coefficients `(a, b)` of `C_s = a M + b K_s`.
     pub(super) rayleigh: (f64, f64),
@@ -20,14 +21,12 @@ pub(super) struct FullSystem<'a> {
     pub(super) load: &'a SectionLoad,
     /// Sub- and superdiagonals of `P`.
     pub(super) band: usize,
-    /// Reference axis as Theodorsen's `a` ([`SectionKinematics::axis_offset`]).
-    pub(super) offset: f64,
 }
 
 impl<'a> FullSystem<'a> {
-    pub(super) fn new(model: &'a Model, deck: &'a DeckModel, load: &'a SectionLoad, offset: f64, rayleigh: (f64, f64)) -> Self {
+    pub(super) fn new(forces: Forces<'a>, deck: &'a DeckModel, load: &'a SectionLoad, rayleigh: (f64, f64)) -> Self {
         let band = deck.mass_band.half_bandwidth().max(deck.stiffness_band.half_bandwidth()).max(load.reach());
-        FullSystem { model, deck, rayleigh, load, band, offset }
+        FullSystem { forces, deck, rayleigh, load, band }
     }
 
     /// `(yc, yk) -= (G(c) x, G(k) x)` for the section loads with 3x3 matrices `c` and `k`.
@@ -51,17 +50,17 @@ impl Aeroelastic for FullSystem<'_> {
         self.deck.width()
     }
     /// The dense matrices (for reference; the sweep uses [`FullSystem::pencil`]).
-    fn matrices(&self, wind_speed: f64, k: f64) -> Matrices {
+    fn matrices(&self, wind_speed: f64, k: f64) -> Result<Matrices> {
         let (a, b) = self.rayleigh;
-        let (ka, ca) = deck_aero_matrices(self.model, self.width(), self.offset, wind_speed, k);
+        let (ka, ca) = self.forces.matrices(self.width(), wind_speed, k)?;
         let (mass, stiffness) = (self.deck.mass_dense(), self.deck.stiffness_dense());
         let damping = &mass * a + &stiffness * b - self.load.matrix(&ca);
         let stiffness = stiffness - self.load.matrix(&ka);
-        Matrices { mass, damping, stiffness }
+        Ok(Matrices { mass, damping, stiffness })
     }
-    fn pencil(&self, wind_speed: f64, k: f64) -> Box<dyn flutter::Pencil + '_> {
-        let (stiffness, damping) = deck_aero_matrices(self.model, self.width(), self.offset, wind_speed, k);
-        Box::new(FullPencil { system: self, stiffness, damping })
+    fn pencil(&self, wind_speed: f64, k: f64) -> Result<Box<dyn flutter::Pencil + '_>> {
+        let (stiffness, damping) = self.forces.matrices(self.width(), wind_speed, k)?;
+        Ok(Box::new(FullPencil { system: self, stiffness, damping }))
     }
     /// Only the section load depends on K: a forward difference of its 3x3 matrices.
     fn frequency_sensitivity(
@@ -70,14 +69,14 @@ impl Aeroelastic for FullSystem<'_> {
         k: f64,
         x: &DVector<Complex<f64>>,
         _products: &[DVector<Complex<f64>>; 3],
-    ) -> [DVector<Complex<f64>>; 2] {
+    ) -> Result<[DVector<Complex<f64>>; 2]> {
         let h = flutter::FREQUENCY_STEP * k.abs().max(flutter::FREQUENCY_STEP);
-        let (k0, c0) = deck_aero_matrices(self.model, self.width(), self.offset, wind_speed, k);
-        let (k1, c1) = deck_aero_matrices(self.model, self.width(), self.offset, wind_speed, k + h);
+        let (k0, c0) = self.forces.matrices(self.width(), wind_speed, k)?;
+        let (k1, c1) = self.forces.matrices(self.width(), wind_speed, k + h)?;
         let zero = Complex::new(0.0, 0.0);
         let (mut dc, mut dk) = (DVector::from_element(x.len(), zero), DVector::from_element(x.len(), zero));
         self.subtract_loads((&((c1 - c0) / h), &((k1 - k0) / h)), x, (&mut dc, &mut dk));
-        [dc, dk]
+        Ok([dc, dk])
     }
     fn reuse_factors(&self) -> bool {
         true
@@ -143,8 +142,8 @@ pub fn full_mode_matrices(model: &Model, wind_speed: f64, reduced_frequency: f64
         (Some(h), Some(t)) => rayleigh_coefficients(model.damping_ratio, h.angular_frequency, t.angular_frequency),
         _ => (0.0, 0.0),
     };
-    let offset = kinematics.axis_offset(s.deck.width());
-    Ok(FullSystem::new(model, &s.deck, &load, offset, rayleigh).matrices(wind_speed, reduced_frequency))
+    let forces = Forces::new(model, deck_reference(&kinematics, s.deck.width()))?;
+    FullSystem::new(forces, &s.deck, &load, rayleigh).matrices(wind_speed, reduced_frequency)
 }
 
 /// Rayleigh coefficients of a run: at the first symmetric heave and torsion modes among `modes`
@@ -191,8 +190,8 @@ const RELIEF_SHIFT: f64 = 1e-2;
 /// fixed point `x <- P (K_s + tau M)^-1 (P^T f + tau M x)`. An error when the stiffness cannot
 /// be factored (a deck so slender or so near a mechanism that `K_s` is singular to working
 /// precision without a rigid-body motion to deflate); the run then falls back to the chosen modes.
-pub(super) fn full_divergence_speed(model: &Model, deck: &DeckModel, load: &SectionLoad, offset: f64, modes: &[Mode]) -> Result<Option<f64>> {
-    let (a1, _) = deck_aero_matrices(model, deck.deck.width, offset, 1.0, STATIC_REDUCED_FREQUENCY);
+pub(super) fn full_divergence_speed(forces: &Forces, deck: &DeckModel, load: &SectionLoad, modes: &[Mode]) -> Result<Option<f64>> {
+    let (a1, _) = forces.matrices(deck.deck.width, 1.0, STATIC_REDUCED_FREQUENCY)?;
     let largest = a1.amax();
     let columns: Vec<usize> = (0..3).filter(|&j| (0..3).any(|i| a1[(i, j)].abs() > STATIC_COLUMN * largest)).collect();
     if columns.is_empty() {

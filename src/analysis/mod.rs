@@ -253,10 +253,44 @@ pub fn modes(model: &Model) -> Result<ModesResult> {
     Ok(ModesResult { unknowns: unknowns(&s.deck, s.bridge.as_ref()), modes: s.modes, shapes, section_properties, legs })
 }
 
-/// Derivatives at reduced frequency K from the model's source (warnings are gathered once per
-/// run by [`table_coverage`], not per evaluation).
-fn derivatives_at(src: &Derivatives, reduced_frequency: f64) -> aero::FlutterDerivatives {
-    aero::derivatives_at(src, reduced_frequency).0
+/// The self-excited forces of a run, made ready once: the model's derivatives as an
+/// [`aero::Source`] (a measured table checked here, never again per evaluation), the air density
+/// and the model's reference axis. Every evaluation that cannot be done is an error naming the
+/// wind speed and the value (warnings about a table's range are gathered once per run by
+/// [`table_coverage`], not per evaluation).
+#[derive(Clone, Debug)]
+pub struct Forces<'a> {
+    source: aero::Source<'a>,
+    air_density: f64,
+    reference: aero::Reference,
+}
+
+impl<'a> Forces<'a> {
+    /// The forces of `model` about the axis `reference`; an invalid table is
+    /// [`Error::Invalid`] with its problems.
+    pub fn new(model: &'a Model, reference: aero::Reference) -> Result<Forces<'a>> {
+        Ok(Forces { source: aero::Source::new(&model.derivatives)?, air_density: model.air_density, reference })
+    }
+
+    /// The derivatives at reduced frequency `K` about the model's axis, for width `B` [m]
+    /// ([`aero::Source::about`]); `wind_speed` [m/s] only names the point in an error.
+    pub fn derivatives(&self, width: f64, wind_speed: f64, k: f64) -> Result<aero::FlutterDerivatives> {
+        self.source.about(&self.reference, width, k).map_err(|e| e.at(format!("aerodynamic forces at U = {wind_speed} m/s")))
+    }
+
+    /// `(K_aer, C_aer)` per unit span on the section motion `(p, h, alpha)` at wind speed `U`
+    /// [m/s] and reduced frequency `K` for width `B` [m]: [`Forces::derivatives`], then the
+    /// notes' matrices ([`aero::line_matrices`]). Exactly as every sweep uses them.
+    pub fn matrices(&self, width: f64, wind_speed: f64, k: f64) -> Result<(Matrix3<f64>, Matrix3<f64>)> {
+        let d = self.derivatives(width, wind_speed, k)?;
+        Ok(aero::line_matrices(&d, self.air_density, wind_speed, width, k))
+    }
+}
+
+/// The reference axis of a deck: its section kinematics' axis, `a` half-widths behind the
+/// centroid of the width (mid-width) at the axis' height ([`SectionKinematics`]).
+pub fn deck_reference(kinematics: &SectionKinematics, width: f64) -> aero::Reference {
+    aero::Reference { offset: kinematics.axis_offset(width), mid_width: Some(kinematics.centroid), height: kinematics.height }
 }
 
 /// `x` to 5 significant digits, without trailing zeros (`20`, `62.832`, `100000`).
@@ -338,25 +372,26 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
 /// row, so it is the top row's reduced stiffness coefficients held (`K^2 A3`, `K^2 H3`, `K^2 P3`,
 /// [`aero::table`]). The plain hold of the end rows gives `K^2 A3 -> 0` there, and a table
 /// without A3, H3 and P3 has no static stiffness at all: neither can give a divergence speed.
-/// Returns the divergence speed to report and what the run should say about it.
-fn table_divergence(model: &Model, divergence: Option<f64>) -> (Option<f64>, Option<String>) {
-    let Derivatives::Table(table) = &model.derivatives else { return (divergence, None) };
-    let Some(&top) = table.reduced_velocity.last() else { return (None, None) };
+/// Returns the divergence speed to report and what the run should say about it (an invalid table
+/// is an error, as it is for the sweep).
+fn table_divergence(model: &Model, divergence: Option<f64>) -> Result<(Option<f64>, Option<String>)> {
+    let Derivatives::Table(table) = &model.derivatives else { return Ok((divergence, None)) };
+    let Some(&top) = table.reduced_velocity.last() else { return Ok((None, None)) };
     if table.extrapolation == aero::Extrapolation::Hold {
-        return (
+        return Ok((
             None,
             Some(format!(
                 "no divergence speed: with derivatives.table.extrapolation = hold the static stiffness K^2 A3 \
                  vanishes beyond the top row (U/(f B) = {}); \"reduced\" extrapolates that row's K^2 A3 to the static limit",
                 short(top)
             )),
-        );
+        ));
     }
     if !["A3", "H3", "P3"].iter().any(|c| table.columns.contains_key(*c)) {
-        return (None, Some("no divergence speed: derivatives.table has no A3, H3 or P3 column, so no static aerodynamic stiffness".into()));
+        return Ok((None, Some("no divergence speed: derivatives.table has no A3, H3 or P3 column, so no static aerodynamic stiffness".into())));
     }
     let k = 2.0 * std::f64::consts::PI / top;
-    let slope = k * k * table.at(top).0.a[2];
+    let slope = k * k * table.checked()?.at(top)?.0.a[2];
     let note = divergence.map(|u| {
         format!(
             "divergence speed {u:.3} m/s from the static moment slope K^2 A3 = {slope:.4} of derivatives.table's top row \
@@ -364,16 +399,7 @@ fn table_divergence(model: &Model, divergence: Option<f64>) -> (Option<f64>, Opt
             short(top)
         )
     });
-    (divergence, note)
-}
-
-/// `(K_aer, C_aer)` per unit span on the section motion `(p, h, alpha)` of a deck at wind speed
-/// `U` and reduced frequency `K`, with the reference axis `offset` half-widths behind mid-width
-/// ([`SectionKinematics::axis_offset`]): the derivatives moved there by
-/// [`aero::shift_pitch_axis`], then the notes' matrices. Exactly as the deck sweeps use them.
-pub fn deck_aero_matrices(model: &Model, width: f64, offset: f64, wind_speed: f64, k: f64) -> (Matrix3<f64>, Matrix3<f64>) {
-    let d = aero::shift_pitch_axis(&derivatives_at(&model.derivatives, k), offset);
-    aero::line_matrices(&d, model.air_density, wind_speed, width, k)
+    Ok((divergence, note))
 }
 
 /// The mode numbers to follow: the given ones, or every heave and torsion mode up to the cut-off
@@ -590,25 +616,28 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let used: Vec<&Mode> = chosen.iter().map(|&n| &modes[n - 1]).collect();
     let psi = DMatrix::from_columns(&used.iter().map(|m| m.vector.clone()).collect::<Vec<_>>());
     let load = SectionLoad::new(deck, kinematics, model.aero_load);
-    let offset = kinematics.axis_offset(width);
-    let modal = ModalSystem::new(model, width, &used, modal_damping(model, modes, &used), &psi, &load, offset);
+    let forces = Forces::new(model, deck_reference(kinematics, width))?;
+    let modal = ModalSystem::new(forces.clone(), width, &used, modal_damping(model, modes, &used), &psi, &load);
     let mut fallback = None;
     let divergence = match model.analysis.method {
-        Method::MultiMode => modal.divergence_speed(),
-        Method::FullMode => full_divergence_speed(model, deck, &load, offset, modes).unwrap_or_else(|e| {
-            fallback = Some(format!(
-                "the divergence speed is computed in the space of the chosen modes: the stiffness on all unknowns \
-                 could not be factored ({e})"
-            ));
-            modal.divergence_speed()
-        }),
+        Method::MultiMode => modal.divergence_speed()?,
+        Method::FullMode => match full_divergence_speed(&forces, deck, &load, modes) {
+            Ok(u) => u,
+            Err(e) => {
+                fallback = Some(format!(
+                    "the divergence speed is computed in the space of the chosen modes: the stiffness on all unknowns \
+                     could not be factored ({e})"
+                ));
+                modal.divergence_speed()?
+            }
+        },
     };
-    let (divergence, divergence_note) = table_divergence(model, divergence.filter(|u| *u <= model.wind_speed.to));
+    let (divergence, divergence_note) = table_divergence(model, divergence.filter(|u| *u <= model.wind_speed.to))?;
     let sweep = match model.analysis.method {
         Method::MultiMode => flutter::sweep(&modal, &modal_starts(&used), speeds, progress),
         Method::FullMode => {
             let rayleigh = run_rayleigh(model.damping_ratio, modes, &used);
-            let full = FullSystem::new(model, deck, &load, offset, rayleigh);
+            let full = FullSystem::new(forces, deck, &load, rayleigh);
             let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
             flutter::sweep(&full, &starts, speeds, progress)
         }
@@ -747,8 +776,8 @@ pub fn deck_setup(model: &Model) -> Result<DeckSetup> {
 
 /// `(K_aer, C_aer)` of a section on `(h, alpha)` at its elastic axis, exactly as its sweep uses
 /// them.
-pub fn section_aero_matrices(model: &Model, section: &Section, wind_speed: f64, reduced_frequency: f64) -> (DMatrix<f64>, DMatrix<f64>) {
-    SectionSystem::new(model, section).aero(wind_speed, reduced_frequency)
+pub fn section_aero_matrices(model: &Model, section: &Section, wind_speed: f64, reduced_frequency: f64) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+    SectionSystem::new(model, section)?.aero(wind_speed, reduced_frequency)
 }
 
 /// Structural mass, damping and stiffness of a section on `(h, alpha)`, as its sweep uses them.

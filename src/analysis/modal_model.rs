@@ -11,7 +11,8 @@
 //! ```
 //!
 //! with `K_aer`, `C_aer` the notes' 3x3 line matrices on `(p, h, alpha)` (all 18 derivatives,
-//! moved to the modes' axis `modal.elastic_axis` by [`aero::shift_pitch_axis`]). `K_aer` depends
+//! moved to the modes' axis `modal.elastic_axis` by [`aero::shift_axis`]; a table's `axis` is
+//! then read with `x` from the leading edge and `z` from the modes' axis). `K_aer` depends
 //! on `y` only through the local deck width: element `e` between two nodes has the width `B_e`
 //! (`modal.segments`, else `modal.width`) and its derivatives at its own reduced frequency
 //! `K_e = B_e omega / U`, so
@@ -138,7 +139,7 @@ fn chosen(model: &Model, m: &ModalModel) -> Vec<usize> {
 }
 
 /// The multi-mode system of the chosen modes (module docs).
-pub(super) fn modal_system<'a>(model: &'a Model, m: &ModalModel, used: &[usize]) -> ModalSystem<'a> {
+pub(super) fn modal_system<'a>(model: &'a Model, m: &ModalModel, used: &[usize]) -> Result<ModalSystem<'a>> {
     let n = m.positions.len();
     let elements = m.element_widths();
     // Component a (p, h, alpha) of each used mode, scaled to unit generalised mass.
@@ -169,7 +170,8 @@ pub(super) fn modal_system<'a>(model: &'a Model, m: &ModalModel, used: &[usize])
         .zip(&omega)
         .map(|(&k, w)| 2.0 * m.modes[k - 1].damping_ratio.unwrap_or(model.damping_ratio) * w)
         .collect();
-    ModalSystem { model, width: m.width, offset: m.elastic_axis, omega, damping, groups }
+    let forces = Forces::new(model, aero::Reference { offset: m.elastic_axis, mid_width: None, height: 0.0 })?;
+    Ok(ModalSystem { forces, width: m.width, omega, damping, groups })
 }
 
 /// Selberg and van der Put with the equivalent mass and inertia per unit length of the first
@@ -199,7 +201,7 @@ fn modal_estimates(model: &Model, m: &ModalModel, modes: &[Mode]) -> EstimatesRe
 pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool) -> Result<RunResult> {
     let modes = modal_modes(m);
     let used = chosen(model, m);
-    let system = modal_system(model, m, &used);
+    let system = modal_system(model, m, &used)?;
     let starts: Vec<BranchStart> = used
         .iter()
         .enumerate()
@@ -214,7 +216,7 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
     let widths = m.element_widths();
     let (narrowest, widest) = widths.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &w| (a.min(w), b.max(w)));
     warnings.extend(table_coverage_over(model, &sweep, narrowest, widest));
-    let divergence = system.divergence_speed().filter(|u| *u <= model.wind_speed.to);
+    let divergence = system.divergence_speed()?.filter(|u| *u <= model.wind_speed.to);
     let flutter_mode = sweep.critical.as_ref().map(|c| {
         let eta = &c.point.vector;
         let along = |comp: usize| -> Vec<Complex<f64>> {
@@ -233,14 +235,14 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
 /// A modal model's system at wind speed `U` and reduced frequency `K`, as its sweep uses it: the
 /// chosen mode numbers, the structural `(K_s, C_s)` and the aerodynamic `(K_ae, C_ae)` on the
 /// modes scaled to unit generalised mass (for the working panel).
-pub fn modal_model_matrices(model: &Model, m: &ModalModel, wind_speed: f64, k: f64) -> (Vec<usize>, [DMatrix<f64>; 4]) {
+pub fn modal_model_matrices(model: &Model, m: &ModalModel, wind_speed: f64, k: f64) -> Result<(Vec<usize>, [DMatrix<f64>; 4])> {
     let used = chosen(model, m);
-    let system = modal_system(model, m, &used);
-    let total = system.matrices(wind_speed, k);
+    let system = modal_system(model, m, &used)?;
+    let total = system.matrices(wind_speed, k)?;
     let ks = system.structural_stiffness();
     let cs = DMatrix::from_diagonal(&DVector::from_vec(system.damping.clone()));
     let (ka, ca) = (&ks - &total.stiffness, &cs - &total.damping);
-    (used, [ks, cs, ka, ca])
+    Ok((used, [ks, cs, ka, ca]))
 }
 
 /// Default number of nodes along the span of [`export_modal`] per spline section (plus one): on

@@ -12,11 +12,10 @@ use crate::structure::section_load::projected;
 
 /// Deck in modal coordinates (multi-mode).
 pub(super) struct ModalSystem<'a> {
-    pub(super) model: &'a Model,
+    /// The self-excited forces about the reference axis.
+    pub(super) forces: Forces<'a>,
     /// Reference width B [m] of the sweep's reduced frequency `K = B omega / U`.
     pub(super) width: f64,
-    /// Reference axis as Theodorsen's `a` ([`SectionKinematics::axis_offset`]).
-    pub(super) offset: f64,
     pub(super) omega: Vec<f64>,
     pub(super) damping: Vec<f64>,
     /// The aerodynamic integrals, one set per deck width along the span (one for a strip deck).
@@ -45,20 +44,11 @@ impl<'a> ModalSystem<'a> {
     /// The modal system of a deck of width `width` [m] on its mass-normalised modes `used` (the
     /// columns of `psi`) with their structural damping
     /// `damping` (diagonal, [`super::modal_damping`]), and the section load `load` projected on
-    /// them.
-    pub(super) fn new(
-        model: &'a Model,
-        width: f64,
-        used: &[&Mode],
-        damping: Vec<f64>,
-        psi: &DMatrix<f64>,
-        load: &SectionLoad,
-        offset: f64,
-    ) -> Self {
+    /// them, with the forces `forces`.
+    pub(super) fn new(forces: Forces<'a>, width: f64, used: &[&Mode], damping: Vec<f64>, psi: &DMatrix<f64>, load: &SectionLoad) -> Self {
         ModalSystem {
-            model,
+            forces,
             width,
-            offset,
             omega: used.iter().map(|m| m.angular_frequency).collect(),
             damping,
             groups: vec![WidthGroup { width, basis: load.project(psi) }],
@@ -67,21 +57,21 @@ impl<'a> ModalSystem<'a> {
 
     /// Static divergence in the space of the chosen modes: `K_aer(U, K -> 0) = U^2 K_1`, the lowest
     /// `U` with `det(diag(omega_i^2) - U^2 K_1) = 0`.
-    pub(super) fn divergence_speed(&self) -> Option<f64> {
-        flutter::divergence_speed(&self.structural_stiffness(), &self.static_stiffness())
+    pub(super) fn divergence_speed(&self) -> Result<Option<f64>> {
+        Ok(flutter::divergence_speed(&self.structural_stiffness(), &self.static_stiffness()?))
     }
 
     /// `K_aer(U, K -> 0) / U^2` in the modal coordinates: the static aerodynamic stiffness per
     /// unit `U^2`, whose divergence speed [`flutter::divergence_speed`] finds.
-    pub(super) fn static_stiffness(&self) -> DMatrix<f64> {
+    pub(super) fn static_stiffness(&self) -> Result<DMatrix<f64>> {
         let n = self.dim();
         let mut k1 = DMatrix::zeros(n, n);
         for g in &self.groups {
             let k = g.reduced_frequency(self.width, STATIC_REDUCED_FREQUENCY);
-            let (ka, _) = deck_aero_matrices(self.model, g.width, self.offset, 1.0, k);
+            let (ka, _) = self.forces.matrices(g.width, 1.0, k)?;
             k1 += projected(&g.basis, &ka);
         }
-        k1
+        Ok(k1)
     }
 
     /// The structural stiffness `diag(omega_i^2)`.
@@ -108,16 +98,16 @@ impl Aeroelastic for ModalSystem<'_> {
     fn width(&self) -> f64 {
         self.width
     }
-    fn matrices(&self, wind_speed: f64, k: f64) -> Matrices {
+    fn matrices(&self, wind_speed: f64, k: f64) -> Result<Matrices> {
         let n = self.dim();
         let mut stiffness = self.structural_stiffness();
         let mut damping = DMatrix::from_diagonal(&DVector::from_vec(self.damping.clone()));
         for g in &self.groups {
             let local = g.reduced_frequency(self.width, k);
-            let (ka, ca) = deck_aero_matrices(self.model, g.width, self.offset, wind_speed, local);
+            let (ka, ca) = self.forces.matrices(g.width, wind_speed, local)?;
             stiffness -= projected(&g.basis, &ka);
             damping -= projected(&g.basis, &ca);
         }
-        Matrices { mass: DMatrix::identity(n, n), damping, stiffness }
+        Ok(Matrices { mass: DMatrix::identity(n, n), damping, stiffness })
     }
 }

@@ -1,7 +1,7 @@
 //! The typical section: heave `h` (up) and pitch `alpha` (nose-up) at the elastic axis, and, with
 //! `section.lateral_frequency_hz`, sway `p` (downwind) as a third coordinate: `(h, alpha[, p])`.
-//! The derivatives (any source, about mid-width) are moved to the elastic axis
-//! ([`aero::shift_pitch_axis`]); the forces are the notes' Sec. 5 with all 18 derivatives, the
+//! The derivatives (about mid-width, or about a table's `axis` read with `x` from the leading edge
+//! and `z` from the elastic axis) are moved to the elastic axis ([`aero::shift_axis`]); the forces are the notes' Sec. 5 with all 18 derivatives, the
 //! sway coupling through `H5`, `H6`, `A5`, `A6` and the drag `P1..P6`. Sway has the section's mass
 //! `m` and no static coupling (the mass offset is along the width).
 
@@ -11,7 +11,8 @@ use super::*;
 
 /// Section on (h up, alpha nose-up at the elastic axis[, p downwind]).
 pub(super) struct SectionSystem<'a> {
-    pub(super) model: &'a Model,
+    /// The self-excited forces about the elastic axis.
+    pub(super) forces: Forces<'a>,
     pub(super) section: &'a Section,
     pub(super) mass: DMatrix<f64>,
     pub(super) damping: DMatrix<f64>,
@@ -61,20 +62,21 @@ pub(super) fn section_structure(s: &Section) -> Matrices {
 }
 
 impl<'a> SectionSystem<'a> {
-    pub(super) fn new(model: &'a Model, section: &'a Section) -> Self {
+    /// The section of `model` (an invalid derivative table is [`Error::Invalid`]).
+    pub(super) fn new(model: &'a Model, section: &'a Section) -> Result<Self> {
         let Matrices { mass, damping, stiffness } = section_structure(section);
-        SectionSystem { model, section, mass, damping, stiffness }
+        let forces = Forces::new(model, section_reference(section))?;
+        Ok(SectionSystem { forces, section, mass, damping, stiffness })
     }
 
-    /// `(K_aer, C_aer)` on (h, alpha[, p]) at the elastic axis: the derivatives moved from
-    /// mid-width to the axis by [`aero::shift_pitch_axis`], then the line matrices reordered from
-    /// `(p, h, alpha)` (2-DOF: their (h, alpha) block).
-    pub(super) fn aero(&self, wind_speed: f64, k: f64) -> (DMatrix<f64>, DMatrix<f64>) {
-        let d = aero::shift_pitch_axis(&derivatives_at(&self.model.derivatives, k), self.section.elastic_axis);
-        let (ka, ca) = aero::line_matrices(&d, self.model.air_density, wind_speed, self.section.width, k);
+    /// `(K_aer, C_aer)` on (h, alpha[, p]) at the elastic axis: the derivatives moved to the axis
+    /// ([`Forces::matrices`]), then the line matrices reordered from `(p, h, alpha)` (2-DOF: their
+    /// (h, alpha) block).
+    pub(super) fn aero(&self, wind_speed: f64, k: f64) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+        let (ka, ca) = self.forces.matrices(self.section.width, wind_speed, k)?;
         let n = section_dim(self.section);
         let block = |a: Matrix3<f64>| DMatrix::from_fn(n, n, |i, j| a[(LINE_INDEX[i], LINE_INDEX[j])]);
-        (block(ka), block(ca))
+        Ok((block(ka), block(ca)))
     }
 }
 
@@ -85,10 +87,16 @@ impl Aeroelastic for SectionSystem<'_> {
     fn width(&self) -> f64 {
         self.section.width
     }
-    fn matrices(&self, wind_speed: f64, k: f64) -> Matrices {
-        let (ka, ca) = self.aero(wind_speed, k);
-        Matrices { mass: self.mass.clone(), damping: &self.damping - ca, stiffness: &self.stiffness - ka }
+    fn matrices(&self, wind_speed: f64, k: f64) -> Result<Matrices> {
+        let (ka, ca) = self.aero(wind_speed, k)?;
+        Ok(Matrices { mass: self.mass.clone(), damping: &self.damping - ca, stiffness: &self.stiffness - ka })
     }
+}
+
+/// The reference axis of a section: its elastic axis, `section.elastic_axis` half-widths behind
+/// mid-width, at height 0.
+pub(super) fn section_reference(section: &Section) -> aero::Reference {
+    aero::Reference { offset: section.elastic_axis, mid_width: None, height: 0.0 }
 }
 
 /// A section run: its two or three coupled modes, the sweep, divergence, the flutter mode and the estimates.
@@ -99,14 +107,14 @@ pub(super) fn run_section(
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RunResult> {
     let modes = section_modes(section)?;
-    let sys = SectionSystem::new(model, section);
+    let sys = SectionSystem::new(model, section)?;
     let starts: Vec<BranchStart> = modes.iter().map(|m| branch_start(m, m.vector.clone())).collect();
     let sweep = flutter::sweep(&sys, &starts, speeds, progress);
     let mut warnings = sweep.warnings.clone();
     warnings.extend(table_coverage(model, &sweep, section.width));
-    let (unit, _) = sys.aero(1.0, STATIC_REDUCED_FREQUENCY);
+    let (unit, _) = sys.aero(1.0, STATIC_REDUCED_FREQUENCY)?;
     let (divergence, note) =
-        table_divergence(model, flutter::divergence_speed(&sys.stiffness, &unit).filter(|u| *u <= model.wind_speed.to));
+        table_divergence(model, flutter::divergence_speed(&sys.stiffness, &unit).filter(|u| *u <= model.wind_speed.to))?;
     warnings.extend(note);
     let flutter_mode = sweep
         .critical

@@ -159,19 +159,22 @@ fn named(d: &aero::FlutterDerivatives) -> Vec<NamedValue> {
 }
 
 /// What is common to deck and section at the flutter point.
-fn flutter_common(model: &Model, r: &RunResult) -> Option<(f64, f64, f64, FlutterWorking)> {
+fn flutter_common(model: &Model, r: &RunResult) -> Result<Option<(f64, f64, f64, FlutterWorking)>> {
     let f = &r.flutter;
-    let (u, fr, k) = (f.critical_wind_speed?, f.critical_frequency_hz?, f.critical_reduced_frequency?);
+    let (Some(u), Some(fr), Some(k)) = (f.critical_wind_speed, f.critical_frequency_hz, f.critical_reduced_frequency) else {
+        return Ok(None);
+    };
+    let step = || format!("the working at the flutter point U = {u} m/s");
     let theodorsen_c = match &model.derivatives {
         Derivatives::Theodorsen(kind) => {
-            let (re, im) = aero::theodorsen(*kind, 0.5 * k);
+            let (re, im) = aero::theodorsen(*kind, 0.5 * k).map_err(|e| e.at(step()))?;
             Some(ComplexValue { re, im })
         }
         Derivatives::Table(_) | Derivatives::QuasiSteady(_) => None,
     };
-    let d = aero::derivatives_at(&model.derivatives, k).0;
+    let d = aero::Source::new(&model.derivatives)?.at(k).map_err(|e| e.at(step()))?.0;
     let log_decrement = f.critical_eigenvalue.map(|l| -2.0 * std::f64::consts::PI * l.re / l.im);
-    Some((
+    Ok(Some((
         u,
         fr,
         k,
@@ -195,7 +198,7 @@ fn flutter_common(model: &Model, r: &RunResult) -> Option<(f64, f64, f64, Flutte
             log_decrement,
             refinement: f.refinement.clone(),
         },
-    ))
+    )))
 }
 
 /// The working of run `result` of `model` (the result must come from `analysis::run(model, ..)`;
@@ -227,17 +230,18 @@ fn modal_working(model: &Model, m: &crate::model::ModalModel, result: &RunResult
             working_mode(&modes[k - 1], 1.0, largest / mode.generalized_mass.sqrt())
         })
         .collect();
-    let flutter = flutter_common(model, result).map(|(u, _, k, mut w)| {
-        let d = aero::derivatives_at(&model.derivatives, k).0;
-        w.derivatives_at_axis = Some(named(&aero::shift_pitch_axis(&d, m.elastic_axis)));
-        let (_, [ks, cs, ka, ca]) = analysis::modal_model_matrices(model, m, u, k);
+    let flutter = flutter_common(model, result)?.map(|(u, _, k, mut w)| -> Result<FlutterWorking> {
+        let reference = aero::Reference { offset: m.elastic_axis, mid_width: None, height: 0.0 };
+        w.derivatives_at_axis = Some(named(&analysis::Forces::new(model, reference)?.derivatives(m.width, u, k)?));
+        let (_, [ks, cs, ka, ca]) = analysis::modal_model_matrices(model, m, u, k)?;
         w.aero_stiffness = rows(&ka);
         w.aero_damping = rows(&ca);
         w.structural_mass = rows(&DMatrix::identity(ks.nrows(), ks.nrows()));
         w.structural_stiffness = rows(&ks);
         w.structural_damping = Some(rows(&cs));
-        w
+        Ok(w)
     });
+    let flutter = flutter.transpose()?;
     Ok(Working {
         model_kind: "modal".into(),
         method: Some(Method::MultiMode),
@@ -282,17 +286,18 @@ fn section_working(model: &Model, section: &crate::model::Section, result: &RunR
             working_mode(m, gm, v[0].abs().max(b * v[1].abs()))
         })
         .collect();
-    let flutter = flutter_common(model, result).map(|(u, _, k, mut w)| {
-        let d = aero::derivatives_at(&model.derivatives, k).0;
-        w.derivatives_at_axis = Some(named(&aero::shift_pitch_axis(&d, section.elastic_axis)));
-        let (ka, ca) = analysis::section_aero_matrices(model, section, u, k);
+    let flutter = flutter_common(model, result)?.map(|(u, _, k, mut w)| -> Result<FlutterWorking> {
+        let forces = analysis::Forces::new(model, analysis::section::section_reference(section))?;
+        w.derivatives_at_axis = Some(named(&forces.derivatives(section.width, u, k)?));
+        let (ka, ca) = analysis::section_aero_matrices(model, section, u, k)?;
         w.aero_stiffness = rows(&ka);
         w.aero_damping = rows(&ca);
         w.structural_mass = rows(&st.mass);
         w.structural_stiffness = rows(&st.stiffness);
         w.structural_damping = Some(rows(&st.damping));
-        w
+        Ok(w)
     });
+    let flutter = flutter.transpose()?;
     Ok(Working {
         model_kind: "section".into(),
         method: None,
@@ -346,7 +351,7 @@ fn working_on(model: &Model, result: &RunResult, setup: &analysis::DeckSetup, re
         })
         .collect();
     let method = model.analysis.method;
-    let flutter = flutter_common(model, result).map(|(u, _, k, w)| deck_flutter(model, setup, &used, u, k, w));
+    let flutter = flutter_common(model, result)?.map(|(u, _, k, w)| deck_flutter(model, setup, &used, u, k, w)).transpose()?;
     let mut notes = vec![
         "modes are mass normalised (psi^T M psi = 1); unit-displacement mass: the mode scaled to a largest |w| of 1 m over the nodal lines".into(),
         "self-excited forces are K_aer d + C_aer d'; the system matrices are K_s - K_aer and C_s - C_aer".into(),
@@ -404,12 +409,11 @@ fn deck_flutter(
     u: f64,
     k: f64,
     mut w: FlutterWorking,
-) -> FlutterWorking {
+) -> Result<FlutterWorking> {
     let deck = &setup.deck;
     let psi = DMatrix::from_columns(&used.iter().map(|m| m.vector.clone()).collect::<Vec<_>>());
     let width = deck.width();
-    let offset = setup.kinematics.axis_offset(width);
-    let (ka, ca) = analysis::deck_aero_matrices(model, width, offset, u, k);
+    let (ka, ca) = analysis::Forces::new(model, analysis::deck_reference(&setup.kinematics, width))?.matrices(width, u, k)?;
     let parts = SectionLoad::new(deck, &setup.kinematics, model.aero_load).project(&psi);
     let projected = |a: &Matrix3<f64>| section_load::projected(&parts, a);
     w.line_stiffness = Some(rows3(&ka));
@@ -426,5 +430,5 @@ fn deck_flutter(
         }
         Method::FullMode => None,
     };
-    w
+    Ok(w)
 }

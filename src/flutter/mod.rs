@@ -129,12 +129,13 @@ pub trait Aeroelastic {
     fn dim(&self) -> usize;
     /// Width B [m] used in the reduced frequency K = B omega / U.
     fn width(&self) -> f64;
-    /// Dense matrices at wind speed `U` [m/s] and reduced frequency `K` [-].
-    fn matrices(&self, wind_speed: f64, reduced_frequency: f64) -> Matrices;
+    /// Dense matrices at wind speed `U` [m/s] and reduced frequency `K` [-]; an error when the
+    /// aerodynamic forces cannot be evaluated there (it names `U` and the value).
+    fn matrices(&self, wind_speed: f64, reduced_frequency: f64) -> crate::Result<Matrices>;
     /// `P(lambda) = lambda^2 M + lambda C + K` at wind speed `U` and reduced frequency `K`, as the
     /// iteration uses it (products and factorisations). Default: dense, from [`Aeroelastic::matrices`].
-    fn pencil(&self, wind_speed: f64, reduced_frequency: f64) -> Box<dyn Pencil + '_> {
-        Box::new(DensePencil(self.matrices(wind_speed, reduced_frequency)))
+    fn pencil(&self, wind_speed: f64, reduced_frequency: f64) -> crate::Result<Box<dyn Pencil + '_>> {
+        Ok(Box::new(DensePencil(self.matrices(wind_speed, reduced_frequency)?)))
     }
     /// `(dC/dK x, dK/dK x)` at wind speed `U` and reduced frequency `K`, given `products` =
     /// `(M x, C x, K x)` there: how the aerodynamic terms move with the frequency, so that steps
@@ -146,11 +147,11 @@ pub trait Aeroelastic {
         reduced_frequency: f64,
         x: &DVector<Complex<f64>>,
         products: &[DVector<Complex<f64>>; 3],
-    ) -> [DVector<Complex<f64>>; 2] {
+    ) -> crate::Result<[DVector<Complex<f64>>; 2]> {
         let h = FREQUENCY_STEP * reduced_frequency.abs().max(FREQUENCY_STEP);
-        let [_, c, k] = self.pencil(wind_speed, reduced_frequency + h).products(x);
+        let [_, c, k] = self.pencil(wind_speed, reduced_frequency + h)?.products(x);
         let scale = Complex::new(1.0 / h, 0.0);
-        [(c - &products[1]) * scale, (k - &products[2]) * scale]
+        Ok([(c - &products[1]) * scale, (k - &products[2]) * scale])
     }
     /// Whether to keep factorisations of `P` across steps (residual inverse iteration) rather than
     /// refactor on every step (Ruhe). Worth it when a factorisation costs much more than a solve.

@@ -74,6 +74,8 @@ pub enum PointFailure {
     LostFrequency,
     /// A matrix or vector became non-finite.
     NonFinite,
+    /// The aerodynamic forces could not be evaluated (the error names the wind speed and value).
+    Aerodynamics(crate::Error),
 }
 
 /// Where a branch stands during a sweep.
@@ -93,11 +95,12 @@ pub const LOST_FREQUENCY: f64 = 1e-6;
 
 impl PointFailure {
     /// The failure in words.
-    pub fn reason(&self) -> &'static str {
+    pub fn reason(&self) -> String {
         match self {
-            PointFailure::NotConverged => "frequency iteration did not converge",
-            PointFailure::LostFrequency => "the frequency went to zero",
-            PointFailure::NonFinite => "non-finite numbers",
+            PointFailure::NotConverged => "frequency iteration did not converge".into(),
+            PointFailure::LostFrequency => "the frequency went to zero".into(),
+            PointFailure::NonFinite => "non-finite numbers".into(),
+            PointFailure::Aerodynamics(e) => e.to_string(),
         }
     }
 }
@@ -132,7 +135,7 @@ pub fn solve_point_with(
         }
         shift.steps += 1;
         let k = system.width() * lambda.im / wind_speed;
-        let pencil = system.pencil(wind_speed, k);
+        let pencil = system.pencil(wind_speed, k).map_err(PointFailure::Aerodynamics)?;
         let products = pencil.products(&z);
         let far = shift.factor.as_ref().is_none_or(|kept| (lambda - kept.sigma).norm() > RESHIFT * lambda.norm());
         let step = if refactor || far {
@@ -229,7 +232,7 @@ fn kept_step(
     shift: &mut Shift,
 ) -> Result<Option<Step>, PointFailure> {
     let Some(kept) = shift.factor.as_ref() else { return Ok(None) };
-    let [dcz, dkz] = system.frequency_sensitivity(wind_speed, k, z, &products);
+    let [dcz, dkz] = system.frequency_sensitivity(wind_speed, k, z, &products).map_err(PointFailure::Aerodynamics)?;
     let [mz, cz, kz] = products;
     let w = &kept.left;
     let (a, b0, c0, bk, ck) = (w.dotc(&mz), w.dotc(&cz), w.dotc(&kz), w.dotc(&dcz), w.dotc(&dkz));

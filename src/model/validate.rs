@@ -656,6 +656,7 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
             ("csv", Text, false),
             ("reduced_velocity", NumberList, false),
             ("columns", Object, false),
+            ("axis", NumberList, false),
         ],
     );
     let Some(t) = t.as_object() else { return };
@@ -698,6 +699,7 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
                     extrapolation: Default::default(),
                     reduced_velocity: f(rows),
                     columns: columns.iter().map(|(k, v)| (k.clone(), f(v.as_array().map_or(&[][..], |a| a)))).collect(),
+                    axis: None,
                 };
                 w.errors.extend(table.validate());
             }

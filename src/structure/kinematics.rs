@@ -26,7 +26,7 @@
 //! exactly, gives no pitch for a curvature symmetric about `x_c` on any mesh symmetric about it
 //! (odd strip counts included), and depends on `x_r` only through `h`, exactly as a rigid
 //! section's heave moves with its axis (`h_r = h_c - alpha (x_r - x_c)`, the substitution of
-//! [`crate::aero::shift_pitch_axis`]), so a result does not depend on which axis is chosen once
+//! [`crate::aero::shift_axis`]), so a result does not depend on which axis is chosen once
 //! the derivatives are moved to it.
 //!
 //! Virtual work carries the forces back: sway force `D`, lift `L` and nose-up moment `M` per unit
@@ -59,6 +59,8 @@ const ACROSS: usize = 3;
 pub struct SectionKinematics {
     /// Reference axis x_r [m] from the leading edge: `h` is the heave there.
     pub axis: f64,
+    /// Height of the reference axis z_r [m] (0 on a flat deck): `p` is the sway there.
+    pub height: f64,
     /// Centroid of the width x_c [m].
     pub centroid: f64,
     /// For `p`, `h`, `alpha` ([`SWAY`], [`HEAVE`], [`PITCH`]): `(nodal line, coefficient family,
@@ -108,7 +110,7 @@ impl SectionKinematics {
         for row in &mut rows {
             row.retain(|e| e.2 != 0.0);
         }
-        SectionKinematics { axis, centroid, rows }
+        SectionKinematics { axis, height: 0.0, centroid, rows }
     }
 
     /// The least-squares rigid motion of a folded cross-section (module docs, last paragraph):
@@ -175,7 +177,7 @@ impl SectionKinematics {
         for row in &mut rows {
             row.retain(|e| e.2 != 0.0);
         }
-        SectionKinematics { axis: axis[0], centroid: centre[0], rows }
+        SectionKinematics { axis: axis[0], height: axis[1], centroid: centre[0], rows }
     }
 
     /// `(p, h, alpha)` of a section whose coefficient family `dof` on nodal line `line` is
@@ -185,8 +187,8 @@ impl SectionKinematics {
     }
 
     /// Theodorsen's `a` of the reference axis: half-widths behind the centroid,
-    /// `a = (x_r - x_c) / (B/2)`, the argument of [`crate::aero::shift_pitch_axis`] that moves
-    /// derivatives given about mid-width to this axis.
+    /// `a = (x_r - x_c) / (B/2)`, with which [`crate::aero::shift_axis`] moves derivatives given
+    /// about mid-width to this axis (`s_x = a/2`).
     pub fn axis_offset(&self, width: f64) -> f64 {
         (self.axis - self.centroid) / (0.5 * width)
     }
