@@ -170,16 +170,22 @@ impl Choice for Extrapolation {
 /// * `reduced_velocity`: `U/(f B)` [-] per row, finite, positive, strictly increasing, at least 2.
 /// * `columns`: any subset of `H1`..`H6`, `A1`..`A6`, `P1`..`P6` (dimensionless, as in the module
 ///   docs), each with one finite value per row. Missing derivatives are zero.
+/// * `axis` (optional): `[x, z]` [m], where across the section and at what height the moment
+///   was measured (see [`super::shift_axis`] and [`super::Reference`]); default mid-width at the
+///   height of the model's axis.
 ///
 /// Values are stored as written, in their own convention; they are converted to this tool's
-/// convention whenever they are evaluated ([`DerivativeTable::at`], [`super::derivatives_at`]) or by
-/// [`DerivativeTable::to_this_tool`]. Outside the tabulated range they are extrapolated (module
-/// docs) and a warning is returned. Serialisation always writes the columns form.
+/// convention whenever they are evaluated (by a [`Table`], built once by
+/// [`DerivativeTable::checked`]) or by [`DerivativeTable::to_this_tool`]. Outside the tabulated
+/// range they are extrapolated (module docs) and a warning is returned. Serialisation always
+/// writes the columns form.
 ///
 /// Problems with the columns form are found by [`DerivativeTable::validate`] (all at once, with
 /// paths such as `derivatives.table.reduced_velocity[3]`, `derivatives.table.columns.H9`,
-/// `derivatives.table.columns.A2[5]`); problems with CSV text fail the parse itself, with every
-/// problem and its path in the message (or as [`Error::Invalid`] from `from_csv`).
+/// `derivatives.table.columns.A2[5]`, `derivatives.table.axis[1]`); problems with CSV text fail
+/// the parse itself, with every problem and its path in the message (or as [`Error::Invalid`]
+/// from `from_csv`). A table that has problems is never evaluated: [`DerivativeTable::checked`]
+/// returns them instead of a [`Table`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "TableInput")]
 pub struct DerivativeTable {

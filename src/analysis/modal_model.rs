@@ -255,7 +255,8 @@ pub const NODES_PER_SECTION: usize = 4;
 /// reference axis [`SectionKinematics::axis_offset`]) at `nodes` equally spaced positions (default
 /// [`NODES_PER_SECTION`] per section, plus one), every elastic mode computed, each scaled so its
 /// largest of `|p|`, `|h|`, `(B/2) |alpha|` is 1 m with its generalised mass in that scaling; the
-/// model's air, damping, derivatives and wind speeds, and `analysis.modes` naming the modes the
+/// model's air, damping, derivatives (a table's `axis` moved into the modal model's coordinates:
+/// `x` from the leading edge, `z` from the modes' axis) and wind speeds, and `analysis.modes` naming the modes the
 /// deck's multi-mode run follows. Running it gives the deck's multi-mode result to the
 /// integration rule's accuracy.
 pub fn export_modal(model: &Model, nodes: Option<usize>) -> Result<Value> {
@@ -283,6 +284,15 @@ pub fn export_modal(model: &Model, nodes: Option<usize>) -> Result<Value> {
         }));
     }
     let chosen: Vec<String> = setup.chosen.iter().map(|&k| name(&setup.modes[k - 1])).collect();
+    // A table's axis from the deck's coordinates to the modal model's (x from the leading edge,
+    // z from the modes' axis), so that it lies where it did relative to the axis.
+    let mut derivatives = model.derivatives.clone();
+    if let crate::model::Derivatives::Table(t) = &mut derivatives {
+        if let Some(axis) = t.axis.as_mut().filter(|a| a.len() == 2) {
+            let k = &setup.kinematics;
+            *axis = vec![axis[0] - k.centroid + 0.5 * width, axis[1] - k.height];
+        }
+    }
     Ok(json!({
         "name": "deck modes",
         "description": format!(
@@ -298,7 +308,7 @@ pub fn export_modal(model: &Model, nodes: Option<usize>) -> Result<Value> {
         },
         "air_density": model.air_density,
         "damping_ratio": model.damping_ratio,
-        "derivatives": serde_json::to_value(&model.derivatives).unwrap_or(Value::Null),
+        "derivatives": serde_json::to_value(&derivatives).unwrap_or(Value::Null),
         "analysis": { "modes": chosen },
         "wind_speed": serde_json::to_value(&model.wind_speed).unwrap_or(Value::Null),
     }))
