@@ -250,3 +250,57 @@ fn a_non_finite_axis_offset_is_an_error_naming_it() {
     let message = forces.derivatives(40.0, 12.0, 0.5).unwrap_err().to_string();
     assert!(message.contains("U = 12 m/s") && message.contains("e_x/B = NaN"), "{message}");
 }
+
+/// Two runs of the same deck in other coordinates: the critical speed is refined to
+/// `flutter::SPEED_TOLERANCE` (1e-4 m/s), 7e-7 of the box's 135 m/s, so they agree to 1e-6.
+const SAME_RUN: f64 = 1e-6;
+
+/// A box deck with a measured table holding drag derivatives, measured at the box's mid-height:
+/// moving the whole cross-section (nodes and the table's axis) to other coordinates changes
+/// nothing; leaving the axis out (mid-width at the top flange, where the deck's axis is) does;
+/// and the deck exported as a modal model carries the axis over (the two exports are the same
+/// model, and each reproduces its deck's run to the round trip's integration error).
+#[test]
+fn a_box_decks_table_axis_moves_with_its_coordinates_and_survives_the_modal_export() {
+    let ur: Vec<f64> = (0..50).map(|i| 0.5 * 600f64.powf(i as f64 / 49.0)).collect();
+    let mut table = serde_json::to_value(tabulate_flat_plate(Exact, &ur).unwrap()).unwrap();
+    // Drag damping and a drag-moment coupling of a bluff box (invented, O(0.1) of the lift's).
+    table["columns"]["P1"] = json!(ur.iter().map(|u| -0.08 * u).collect::<Vec<f64>>());
+    table["columns"]["P3"] = json!(ur.iter().map(|u| 0.004 * u * u).collect::<Vec<f64>>());
+    let deck = |shift: [f64; 2], axis: Option<[f64; 2]>| {
+        let mut v = examples::example("box-girder").unwrap();
+        for node in v["deck"]["cross_section"]["nodes"].as_array_mut().unwrap() {
+            node[0] = json!(node[0].as_f64().unwrap() + shift[0]);
+            node[1] = json!(node[1].as_f64().unwrap() + shift[1]);
+        }
+        let mut t = table.clone();
+        if let Some(a) = axis {
+            t["axis"] = json!([a[0] + shift[0], a[1] + shift[1]]);
+        }
+        v["derivatives"] = json!({ "table": t });
+        v
+    };
+    let critical = |v: &serde_json::Value| {
+        let (m, _) = analysis::parse(v).unwrap();
+        analysis::run(&m, &mut |_| true).unwrap().flutter.critical_wind_speed.expect("flutters")
+    };
+    let exported = |v: &serde_json::Value| {
+        let (m, _) = analysis::parse(v).unwrap();
+        analysis::export_modal(&m, None).unwrap()
+    };
+    let mid_height = Some([15.0, -1.5]);
+    let here = deck([0.0, 0.0], mid_height);
+    let there = deck([5.0, 2.0], mid_height);
+    let (u_here, u_there) = (critical(&here), critical(&there));
+    assert!((u_there / u_here - 1.0).abs() < SAME_RUN, "moved coordinates: {u_there} against {u_here}");
+    let at_flange = critical(&deck([0.0, 0.0], None));
+    println!("box girder: U_f {u_here} m/s with the table at mid-height, {at_flange} m/s at the top flange");
+    assert!((at_flange / u_here - 1.0).abs() > 100.0 * SAME_RUN, "the drag's arm changes nothing: {at_flange} vs {u_here}");
+    println!("moved coordinates: {u_there} m/s");
+    let (e_here, e_there) = (exported(&here), exported(&there));
+    assert_eq!(e_here["derivatives"]["table"]["axis"], json!([15.0, -1.5]));
+    assert_eq!(e_there["derivatives"]["table"]["axis"], e_here["derivatives"]["table"]["axis"]);
+    let u_modal = critical(&e_here);
+    // tests/modal_model.rs: the round trip differs by the integration rule only, within 0.5 %.
+    assert!((u_modal / u_here - 1.0).abs() < 0.005, "modal export {u_modal} against the deck's {u_here}");
+}

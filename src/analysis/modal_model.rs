@@ -264,7 +264,8 @@ pub fn export_modal(model: &Model, nodes: Option<usize>) -> Result<Value> {
     let setup = deck_setup(model)?;
     let deck = &setup.deck;
     let span = deck.deck.span;
-    let width = deck.deck.width;
+    // The width the deck's run uses for K and its axis (a cross-section's extent or aero_width).
+    let width = deck.width();
     let load = SectionLoad::new(deck, &setup.kinematics, model.aero_load);
     let nodes = nodes.unwrap_or(NODES_PER_SECTION * model.mesh.sections + 1).max(2);
     let positions: Vec<f64> = (0..nodes).map(|i| span * i as f64 / (nodes - 1) as f64).collect();
