@@ -304,3 +304,51 @@ fn a_box_decks_table_axis_moves_with_its_coordinates_and_survives_the_modal_expo
     // tests/modal_model.rs: the round trip differs by the integration rule only, within 0.5 %.
     assert!((u_modal / u_here - 1.0).abs() < 0.005, "modal export {u_modal} against the deck's {u_here}");
 }
+
+/// A system whose aerodynamic forces cannot be evaluated above 3 m/s (as a source with a NaN
+/// reduced frequency there would be): two undamped oscillators at 1 and 2 rad/s.
+struct FailsAbove3;
+
+impl stripflutter::flutter::Aeroelastic for FailsAbove3 {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn width(&self) -> f64 {
+        10.0
+    }
+    fn matrices(&self, wind_speed: f64, k: f64) -> stripflutter::Result<stripflutter::flutter::Matrices> {
+        if wind_speed > 3.0 {
+            return Err(AeroError::ReducedFrequency(f64::NAN).at(format!("aerodynamic forces at U = {wind_speed} m/s (K = {k})")));
+        }
+        let damping = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![0.02, 0.04]));
+        let stiffness = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, 4.0]));
+        Ok(stripflutter::flutter::Matrices { mass: nalgebra::DMatrix::identity(2, 2), damping, stiffness })
+    }
+}
+
+#[test]
+fn forces_that_cannot_be_evaluated_are_a_named_failure_of_their_points() {
+    use stripflutter::flutter::{sweep, BranchStart};
+    let starts: Vec<BranchStart> = [(1, 1.0), (2, 2.0)]
+        .iter()
+        .map(|&(mode, w)| {
+            let mut vector = nalgebra::DVector::zeros(2);
+            vector[mode - 1] = 1.0;
+            BranchStart { mode, shape: format!("mode {mode}"), angular_frequency: w, vector }
+        })
+        .collect();
+    let s = sweep(&FailsAbove3, &starts, &[1.0, 2.0, 3.0, 4.0, 5.0], &mut |_| true);
+    for b in &s.branches {
+        assert!(b.points[..3].iter().all(Option::is_some) && b.points[3..].iter().all(Option::is_none), "mode {}", b.mode);
+    }
+    for mode in [1, 2] {
+        assert!(
+            s.warnings.iter().any(|w| w.starts_with(&format!("branch of mode {mode}: no converged point at 2 wind speed(s), the first at U = 4.000 m/s"))
+                // the speed named is where the evaluation failed (continuation halves its steps)
+                && w.contains("aerodynamic forces at U = 3.00")
+                && w.contains("reduced frequency K = B omega / U is NaN")),
+            "{:?}",
+            s.warnings
+        );
+    }
+}
