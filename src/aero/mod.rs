@@ -161,8 +161,8 @@ impl From<AeroError> for Error {
 /// times the horizontal offset (lift ahead of the axis pitches nose-up) and loses the drag times
 /// the vertical one (drag below the axis pitches nose-down). The line matrices of
 /// [`line_matrices`] therefore become `K' = T^T K T`, `C' = T^T C T`; written out in the
-/// derivatives, with `s_x = e_x / B`, `s_z = e_z / B` (the stiffness row; the damping row is the
-/// same with `H1 H2 H5 A1 A2 A5 P1 P2 P5` for `H4 H3 H6 A4 A3 A6 P4 P3 P6`):
+/// derivatives, with `s_x = e_x / B`, `s_z = e_z / B` (stiffness first; the damping derivatives
+/// follow the same rule with `H1 H2 H5 A1 A2 A5 P1 P2 P5` in place of `H4 H3 H6 A4 A3 A6 P4 P3 P6`):
 ///
 /// ```text
 /// H3' = H3 + s_x H4 - s_z H6                 P3' = P3 + s_x P6 - s_z P4

@@ -511,12 +511,11 @@ impl DerivativeTable {
         if !problems.is_empty() {
             return Err(Error::Invalid(problems));
         }
-        let mut columns: [Option<&[f64]>; 18] = [None; 18];
-        for (name, values) in &self.columns {
-            if let Some(i) = DERIVATIVE_NAMES.iter().position(|n| n == name) {
-                columns[i] = Some(values);
-            }
-        }
+        let columns = DERIVATIVE_NAMES
+            .iter()
+            .enumerate()
+            .filter_map(|(i, name)| self.columns.get(*name).map(|values| (i, values.as_slice())))
+            .collect();
         let axis = self.axis.as_ref().map(|a| [a[0], a[1]]);
         Ok(Table { table: self, columns, axis })
     }
@@ -543,8 +542,9 @@ impl DerivativeTable {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Table<'a> {
     table: &'a DerivativeTable,
-    /// Column values in [`DERIVATIVE_NAMES`] order (`None`: not in the table, zero).
-    columns: [Option<&'a [f64]>; 18],
+    /// The table's columns `(index in [`DERIVATIVE_NAMES`], values)`, in that order (the others
+    /// are zero).
+    columns: Vec<(usize, &'a [f64])>,
     axis: Option<[f64; 2]>,
 }
 
@@ -578,8 +578,7 @@ impl Table<'_> {
             None
         };
         let mut d = FlutterDerivatives::default();
-        for (i, values) in self.columns.iter().enumerate() {
-            let Some(values) = values else { continue };
+        for &(i, values) in &self.columns {
             let v = t.convention.sign(i) * t.value(values, reduced_power(i), reduced_velocity);
             match i / 6 {
                 0 => d.h[i % 6] = v,
