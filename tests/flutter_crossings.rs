@@ -95,7 +95,7 @@ impl Aeroelastic for Synthetic {
     fn width(&self) -> f64 {
         1.0
     }
-    fn matrices(&self, u: f64, _k: f64) -> Matrices {
+    fn matrices(&self, u: f64, _k: f64) -> stripflutter::Result<Matrices> {
         let n = self.calls.get() + 1;
         self.calls.set(n);
         let factor = match self.poison {
@@ -105,7 +105,7 @@ impl Aeroelastic for Synthetic {
         };
         let c = DVector::from_fn(2, |i, _| damping(i, u, self.overdamped));
         let k = DVector::from_fn(2, |i, _| factor * stiffness(i, u));
-        Matrices { mass: DMatrix::identity(2, 2), damping: DMatrix::from_diagonal(&c), stiffness: DMatrix::from_diagonal(&k) }
+        Ok(Matrices { mass: DMatrix::identity(2, 2), damping: DMatrix::from_diagonal(&c), stiffness: DMatrix::from_diagonal(&k) })
     }
 }
 

@@ -16,8 +16,8 @@ impl Aeroelastic for Fixed {
     fn width(&self) -> f64 {
         1.0
     }
-    fn matrices(&self, _u: f64, _k: f64) -> Matrices {
-        Matrices { mass: self.0.mass.clone(), damping: self.0.damping.clone(), stiffness: self.0.stiffness.clone() }
+    fn matrices(&self, _u: f64, _k: f64) -> stripflutter::Result<Matrices> {
+        Ok(Matrices { mass: self.0.mass.clone(), damping: self.0.damping.clone(), stiffness: self.0.stiffness.clone() })
     }
 }
 
@@ -45,7 +45,7 @@ fn an_exact_eigenvalue_still_gets_its_own_vector() {
     // Eigenvalue to the iteration's 1e-10, the vector's heave part to its square.
     assert!((p.eigenvalue - Complex::new(0.0, 1.0)).norm() < 1e-10, "{}", p.eigenvalue);
     assert!(p.vector[1].norm() < 1e-10, "{}", p.vector);
-    assert!(flutter::residual(&s, 10.0, p.eigenvalue, &p.vector) < 1e-10);
+    assert!(flutter::residual(&s, 10.0, p.eigenvalue, &p.vector).unwrap() < 1e-10);
 }
 
 /// A NaN in the stiffness: the point fails as non-finite (the old code returned the estimate as
@@ -67,7 +67,7 @@ fn the_mac_does_not_depend_on_units() {
     let si = diagonal([m, inertia], [0.0, 0.0], [1.0, 1.0]);
     let milli = diagonal([m, inertia / 1e6], [0.0, 0.0], [1.0, 1.0]);
     let scale = |v: &DVector<Complex<f64>>| DVector::from_fn(2, |i, _| v[i] * if i == 1 { 1000.0 } else { 1.0 });
-    let (one, other) = (flutter::mac(&si, &a, &b), flutter::mac(&milli, &scale(&a), &scale(&b)));
+    let (one, other) = (flutter::mac(&si, &a, &b).unwrap(), flutter::mac(&milli, &scale(&a), &scale(&b)).unwrap());
     // (m - I/1e4)^2 / (m + I/1e4)^2 by hand.
     let closed = ((m - inertia * 1e-4) / (m + inertia * 1e-4)).powi(2);
     eprintln!("MAC {one} (SI) and {other} (mrad), closed form {closed}");

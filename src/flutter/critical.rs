@@ -172,7 +172,7 @@ fn on_branch(
     shift: &mut Shift,
 ) -> Result<Point, String> {
     let p = solve_point_with(system, u, guess, from, shift).map_err(|f| f.reason())?;
-    let m = mac(system, &p.vector, from);
+    let m = mac(system, &p.vector, from).map_err(|e| e.to_string())?;
     if m < CONTINUITY_MAC {
         return Err(format!("its root there has a mass-weighted MAC of {m:.3} with the branch, below {CONTINUITY_MAC}"));
     }

@@ -78,6 +78,8 @@ pub enum PointFailure {
     /// `|P(lambda) z| / (|lambda|^2 |M z| + |lambda| |C z| + |K z|)` (the value held) is above
     /// [`RESIDUAL_TOLERANCE`]: not an eigenpair.
     Residual(f64),
+    /// The aerodynamic forces could not be evaluated (the error names the wind speed and value).
+    Aerodynamics(crate::Error),
 }
 
 /// Where a branch stands during a sweep.
@@ -125,6 +127,7 @@ impl PointFailure {
             PointFailure::Residual(r) => {
                 format!("the iteration settled with relative residual {r:.1e} (above {RESIDUAL_TOLERANCE:.0e}): no eigenpair")
             }
+            PointFailure::Aerodynamics(e) => e.to_string(),
         }
     }
 }
@@ -159,7 +162,7 @@ pub fn solve_point_with(
         }
         shift.steps += 1;
         let k = system.width() * lambda.im / wind_speed;
-        let pencil = system.pencil(wind_speed, k);
+        let pencil = system.pencil(wind_speed, k).map_err(PointFailure::Aerodynamics)?;
         let products = pencil.products(&z);
         if !products.iter().all(|v| finite(v)) {
             return Err(PointFailure::NonFinite("the matrices M, C, K at this wind speed and frequency"));
@@ -194,7 +197,7 @@ pub fn solve_point_with(
             if lost_frequency(lambda) {
                 return Err(PointFailure::LostFrequency);
             }
-            let r = residual(system, wind_speed, lambda, &z);
+            let r = residual(system, wind_speed, lambda, &z).map_err(PointFailure::Aerodynamics)?;
             if !r.is_finite() {
                 return Err(PointFailure::NonFinite("the residual P(lambda) z"));
             }
@@ -211,12 +214,12 @@ pub fn solve_point_with(
 
 /// The relative residual of [`RESIDUAL_TOLERANCE`] of the unit `z` and `lambda` at wind speed `U`,
 /// with the matrices at `K = B Im(lambda) / U`.
-pub fn residual(system: &dyn Aeroelastic, wind_speed: f64, lambda: Complex<f64>, z: &DVector<Complex<f64>>) -> f64 {
+pub fn residual(system: &dyn Aeroelastic, wind_speed: f64, lambda: Complex<f64>, z: &DVector<Complex<f64>>) -> crate::Result<f64> {
     let k = system.width() * lambda.im / wind_speed;
-    let [mz, cz, kz] = system.pencil(wind_speed, k).products(z);
+    let [mz, cz, kz] = system.pencil(wind_speed, k)?.products(z);
     let r = &mz * (lambda * lambda) + &cz * lambda + &kz;
     let scale = lambda.norm_sqr() * mz.norm() + lambda.norm() * cz.norm() + kz.norm();
-    r.norm() / (scale * z.norm())
+    Ok(r.norm() / (scale * z.norm()))
 }
 
 fn finite(v: &DVector<Complex<f64>>) -> bool {
@@ -287,7 +290,7 @@ fn kept_step(
     shift: &mut Shift,
 ) -> Result<Option<Step>, PointFailure> {
     let Some(kept) = shift.factor.as_ref() else { return Ok(None) };
-    let [dcz, dkz] = system.frequency_sensitivity(wind_speed, k, z, &products);
+    let [dcz, dkz] = system.frequency_sensitivity(wind_speed, k, z, &products).map_err(PointFailure::Aerodynamics)?;
     let [mz, cz, kz] = products;
     let w = &kept.left;
     let (a, b0, c0, bk, ck) = (w.dotc(&mz), w.dotc(&cz), w.dotc(&kz), w.dotc(&dcz), w.dotc(&dkz));
@@ -371,13 +374,10 @@ pub(super) fn aligned(a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> D
 /// vectors of `system`, in [0, 1] (Allemang, Sound Vib. 37 (2003) 14-23, with `M` as the
 /// weighting): unlike the plain `|a^H b|^2 / (|a|^2 |b|^2)` it does not depend on the units of
 /// the coordinates (metres against radians in full-mode and section systems).
-pub fn mac(system: &dyn Aeroelastic, a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> f64 {
-    let (ma, mb) = (system.mass_product(a), system.mass_product(b));
+pub fn mac(system: &dyn Aeroelastic, a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> crate::Result<f64> {
+    let (ma, mb) = (system.mass_product(a)?, system.mass_product(b)?);
     let ab = a.dotc(&mb).norm_sqr();
     let d = a.dotc(&ma).re * b.dotc(&mb).re;
-    if d > 0.0 && ab.is_finite() {
-        (ab / d).min(1.0)
-    } else {
-        0.0
-    }
+    // No positive mass norm or a non-finite product: no correlation can be shown (0, never 1).
+    Ok(if d > 0.0 && ab.is_finite() { (ab / d).min(1.0) } else { 0.0 })
 }

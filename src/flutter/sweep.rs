@@ -198,7 +198,7 @@ impl Track {
     fn seek(&mut self, system: &dyn Aeroelastic, since: f64, last: Point, u: f64) {
         let found = solve_point_with(system, u, last.eigenvalue, &last.vector, &mut self.shift)
             .ok()
-            .filter(|p| mac(system, &p.vector, &last.vector) >= CONTINUITY_MAC);
+            .filter(|p| mac(system, &p.vector, &last.vector).is_ok_and(|m| m >= CONTINUITY_MAC));
         let Some(point) = found else {
             self.branch.points.push(None);
             return;
@@ -218,7 +218,7 @@ impl Track {
         let State::Tracking { point, previous, .. } = &self.state else { return None };
         let (_, before) = previous.last()?;
         let resumed = matches!(self.branch.points.iter().rev().nth(1), Some(None));
-        let m = mac(system, &point.vector, &before.vector);
+        let m = mac(system, &point.vector, &before.vector).ok()?;
         Some(if resumed { m - 1.0 } else { m })
     }
 
@@ -415,7 +415,7 @@ fn continue_branch(
         let base = &nodes[nodes.len() - 1].1;
         let attempt = solve_point_with(system, target, predicted, &start, shift);
         let ok = match &attempt {
-            Ok(p) => mac(system, &p.vector, &base.vector) >= CONTINUITY_MAC,
+            Ok(p) => mac(system, &p.vector, &base.vector).is_ok_and(|m| m >= CONTINUITY_MAC),
             Err(_) => false,
         };
         if ok || halvings >= MAX_HALVINGS {
