@@ -162,7 +162,7 @@ pub const FIELDS: &[Field] = &[
     field("section.elastic_axis", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::OnSection),
     field("section.mass_offset", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::Finite),
     field("section.lateral_frequency_hz", "Hz", Q::Frequency, D::Derived("none: heave and pitch only"), Rule::Positive),
-    field("section.lateral_damping_ratio", "-", Q::Ratio, D::Value(0.0), Rule::DampingRatio),
+    field("section.lateral_damping_ratio", "-", Q::DampingRatio, D::Value(0.0), Rule::DampingRatio),
     field("modal.width", "m", Q::Length, D::Required, Rule::Positive),
     field("modal.elastic_axis", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::OnSection),
     field("modal.segments.from", "m", Q::Length, D::Required, Rule::Finite),
@@ -170,7 +170,7 @@ pub const FIELDS: &[Field] = &[
     field("modal.segments.width", "m", Q::Length, D::Required, Rule::Positive),
     field("modal.modes.frequency_hz", "Hz", Q::Frequency, D::Required, Rule::Positive),
     field("modal.modes.generalized_mass", "kg", Q::Mass, D::Required, Rule::Positive),
-    field("modal.modes.damping_ratio", "-", Q::Ratio, D::Derived("the model's damping_ratio"), Rule::DampingRatio),
+    field("modal.modes.damping_ratio", "-", Q::DampingRatio, D::Derived("the model's damping_ratio"), Rule::DampingRatio),
     field("derivatives.quasi_steady.depth_ratio", "-", Q::Ratio, D::Required, Rule::Positive),
     field("derivatives.quasi_steady.drag", "-", Q::Coefficient, D::Required, Rule::Finite),
     field("derivatives.quasi_steady.drag_slope", "1/rad", Q::Coefficient, D::Value(0.0), Rule::Finite),
@@ -318,6 +318,22 @@ mod tests {
         let deck: Vec<&str> = children("deck").map(name).collect();
         assert_eq!(deck, ["span", "width", "thickness", "young_modulus", "poisson_ratio", "density", "aero_width"]);
         assert!(children("").any(|f| f.path == "air_density"));
+    }
+
+    /// A damping ratio is one everywhere: every field ruled as a damping ratio (`0 <= zeta < 1`)
+    /// measures a damping ratio (the page then reads `0.5 %` there, as the README promises), and
+    /// every field that measures one is ruled as one. Before issue 21, `section.lateral_damping_ratio`
+    /// and `modal.modes.damping_ratio` were tagged plain ratios and the page refused `0.5 %`.
+    #[test]
+    fn every_damping_ratio_is_a_damping_ratio() {
+        for f in FIELDS {
+            let named = name(f) == "damping_ratio" || name(f).ends_with("_damping_ratio");
+            assert_eq!(named, f.quantity == Quantity::DampingRatio, "{}: quantity {:?}", f.path, f.quantity);
+            assert_eq!(f.quantity == Quantity::DampingRatio, f.rule == Rule::DampingRatio, "{}: rule {:?}", f.path, f.rule);
+        }
+        for path in ["section.lateral_damping_ratio", "modal.modes.damping_ratio", "section.heave_damping_ratio", "damping_ratio"] {
+            assert_eq!(find(path).map(|f| f.quantity), Some(Quantity::DampingRatio), "{path}");
+        }
     }
 
     #[test]

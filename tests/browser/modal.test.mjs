@@ -85,6 +85,29 @@ test('FE node table import: the axis mapping turns FE axes into (p, h, alpha), f
   assert.equal(await page.getByTestId('modal-wind').inputValue(), '+y');
 });
 
+// Damping ratios are damping ratios everywhere (issue 21): the mode table of the import and the
+// editor's damping input read "0.5 %" through the field table (modal.modes.damping_ratio), as the
+// deck's damping_ratio does; before, the import parsed it with a bare Number() and the editor
+// refused the percent sign (the field was tagged a plain ratio).
+test('a mode damping ratio written in % is read as a damping ratio, in the import and in the editor', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('modal-csv').fill(NODE_TABLE);
+  await page.getByTestId('modal-properties').fill('name, frequency_hz, generalized_mass, damping_ratio\nV1, 0.1 Hz, 1.8465e7, 0.5 %\nT1, 0.278, 2.0056e9, 0.3%');
+  await page.getByTestId('modal-width').fill('31');
+  await page.getByTestId('modal-import').click();
+  assert.equal(await waitRun(page), 'done');
+  const imported = await page.evaluate(() => window.stripflutter.form.toModel());
+  assert.deepEqual(imported.errors, []);
+  assertClose(imported.model.modal.modes[0].damping_ratio, 0.005, 1e-15, 'V1 damping');
+  assertClose(imported.model.modal.modes[1].damping_ratio, 0.003, 1e-15, 'T1 damping');
+  assert.equal(imported.model.modal.modes[0].frequency_hz, 0.1);
+  const damping = page.locator('[name="modal.modes[0].damping_ratio"]');
+  await damping.fill('0.8 %');
+  const edited = await page.evaluate(() => window.stripflutter.form.toModel());
+  assert.deepEqual(edited.errors, []);
+  assertClose(edited.model.modal.modes[0].damping_ratio, 0.008, 1e-15, 'edited damping');
+});
+
 test('a bad modal field is named at its input: positions that do not increase; quasi-steady coefficients are form fields', async ({ page, url, shot }) => {
   await open(page, url, QUIET);
   await page.getByTestId('preset').selectOption('great-belt-modal');

@@ -27,17 +27,27 @@ const MODE_NUMBERS = [
 /** The keys of a mode the editor shows; any other is kept as it is. */
 const MODE_KEYS = ['name', ...MODE_NUMBERS.map((n) => n[0]), ...COMPONENTS.map((c) => c[0])];
 
-/** The modes' properties from CSV text `name, frequency_hz, generalized_mass[, damping_ratio]`. */
-export function parseProperties(text) {
+/**
+ * The modes' properties from CSV text `name, frequency_hz, generalized_mass[, damping_ratio]`,
+ * each number read through the field table (`fields`: the FieldTable) as the form reads it, with
+ * the units of `modal.modes.<key>` (`0.12 Hz`, `2.5e7 kg`, `0.5 %`). Cells are separated by
+ * commas, semicolons or tabs, or, in a line with none of them, by spaces.
+ */
+export function parseProperties(text, fields) {
   const rows = [];
   for (const [i, line] of text.split(/\r?\n/).entries()) {
-    const cells = line.split(/[,;\t]|\s+/).map((c) => c.trim()).filter(Boolean);
+    const cells = (/[,;\t]/.test(line) ? line.split(/[,;\t]/) : line.split(/\s+/)).map((c) => c.trim()).filter(Boolean);
     if (cells.length === 0 || line.trim().startsWith('#') || /^name$/i.test(cells[0])) continue;
-    const [name, f, m, z] = cells;
-    const row = { name, frequency_hz: Number(f), generalized_mass: Number(m) };
-    if (z !== undefined) row.damping_ratio = Number(z);
-    if (!Number.isFinite(row.frequency_hz) || !Number.isFinite(row.generalized_mass)) {
-      throw new Error(`mode table line ${i + 1}: needs name, frequency [Hz], generalised mass [kg]`);
+    const [name, ...numbers] = cells;
+    const row = { name };
+    const bad = [];
+    for (const [[key], cell] of MODE_NUMBERS.map((n, k) => [n, numbers[k]])) {
+      const path = `modal.modes.${key}`;
+      const v = readNumber(cell ?? '', { quantity: fields.quantity(path), optional: fields.optional(path) }, path, bad);
+      if (v !== undefined) row[key] = v;
+    }
+    if (bad.length) {
+      throw new Error(`mode table line ${i + 1}: ${bad.map((b) => `${b.field.replace('modal.modes.', '')} ${b.message}`).join('; ')} (give name, frequency [Hz], generalised mass [kg][, damping ratio])`);
     }
     rows.push(row);
   }
@@ -344,7 +354,7 @@ export function setupModal({ sf, engine, form, fields, container, editorContaine
       const bad = [];
       const w = readNumber(width.value, { quantity: fields.quantity('modal.width'), optional: fields.optional('modal.width') }, 'modal.width', bad);
       if (bad.length) throw new Error(`${bad[0].field}: ${bad[0].message}`);
-      const modal = JSON.parse(sf.importModalCsv(csv.value, JSON.stringify(parseProperties(props.value)), JSON.stringify(mapping), w));
+      const modal = JSON.parse(sf.importModalCsv(csv.value, JSON.stringify(parseProperties(props.value, fields)), JSON.stringify(mapping), w));
       report('');
       open({ ...baseModel(), modal });
     } catch (e) {
