@@ -66,23 +66,48 @@ pub enum Rule {
 }
 
 impl Rule {
+    /// Every rule, for [`Rule::is_range_words`].
+    const ALL: [Rule; 7] = [Rule::Positive, Rule::AtLeastOne, Rule::AtLeastZero, Rule::DampingRatio, Rule::PoissonRatio, Rule::OnSection, Rule::Finite];
+
+    /// The rule in words.
+    fn words(self) -> &'static str {
+        match self {
+            Rule::Positive => "must be greater than 0",
+            Rule::AtLeastOne => "must be at least 1",
+            Rule::AtLeastZero => "must be at least 0",
+            Rule::DampingRatio => "must be at least 0 and below 1",
+            Rule::PoissonRatio => "must lie in (-1, 0.5)",
+            Rule::OnSection => "must lie in (-1, 1) half-widths, on the section",
+            Rule::Finite => NOT_FINITE,
+        }
+    }
+
     /// `None` when `value` obeys the rule, else the rule in words.
     pub fn check(self, value: f64) -> Option<&'static str> {
         if !value.is_finite() {
-            return Some("must be a finite number");
+            return Some(NOT_FINITE);
         }
-        let (ok, words) = match self {
-            Rule::Positive => (value > 0.0, "must be greater than 0"),
-            Rule::AtLeastOne => (value >= 1.0, "must be at least 1"),
-            Rule::AtLeastZero => (value >= 0.0, "must be at least 0"),
-            Rule::DampingRatio => ((0.0..1.0).contains(&value), "must be at least 0 and below 1"),
-            Rule::PoissonRatio => (value > -1.0 && value < 0.5, "must lie in (-1, 0.5)"),
-            Rule::OnSection => (value.abs() < 1.0, "must lie in (-1, 1) half-widths, on the section"),
-            Rule::Finite => (true, ""),
+        let ok = match self {
+            Rule::Positive => value > 0.0,
+            Rule::AtLeastOne => value >= 1.0,
+            Rule::AtLeastZero => value >= 0.0,
+            Rule::DampingRatio => (0.0..1.0).contains(&value),
+            Rule::PoissonRatio => value > -1.0 && value < 0.5,
+            Rule::OnSection => value.abs() < 1.0,
+            Rule::Finite => true,
         };
-        (!ok).then_some(words)
+        (!ok).then_some(self.words())
+    }
+
+    /// Whether `rule` (a message's rule) is one of the field table's range rules: a problem of
+    /// the value alone, whatever the other fields hold.
+    pub fn is_range_words(rule: &str) -> bool {
+        Rule::ALL.iter().any(|r| rule.starts_with(r.words()))
     }
 }
+
+/// The rule every number obeys.
+const NOT_FINITE: &str = "must be a finite number";
 
 /// What an absent field means.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -255,9 +280,21 @@ pub fn name(f: &Field) -> &'static str {
 /// [`crate::model::validate::check`] and by the structure step on its own inputs.
 pub fn rule(path: &str, value: f64) -> Option<String> {
     if !value.is_finite() {
-        return Some("must be a finite number".into());
+        return Some(NOT_FINITE.into());
     }
     find(path).and_then(|f| f.rule.check(value)).map(str::to_string)
+}
+
+/// The problem of `value` at `path` by the rule of the field `template` (its path in [`FIELDS`],
+/// `towers.area` for `towers[2].area`), if it breaks it: the one way every typed check applies
+/// the field table's ranges.
+pub fn check_at(template: &str, path: impl Into<String>, value: f64) -> Option<crate::error::FieldError> {
+    rule(template, value).map(|r| crate::error::FieldError::new(path, num(value), r))
+}
+
+/// As [`check_at`] for a field at its own path (`wind_speed.step`).
+pub fn check(path: &str, value: f64) -> Option<crate::error::FieldError> {
+    check_at(path, path, value)
 }
 
 /// A number as a message shows it: plain in 1e-4..1e9, else in exponent form (`1e-300`, not

@@ -11,7 +11,8 @@ pub mod validate;
 
 use serde::{Deserialize, Serialize};
 
-use crate::fields;
+use crate::error::FieldError;
+use crate::fields::{self, num};
 
 pub use crate::aero::{Derivatives, TheodorsenKind};
 pub use crate::structure::bridge::layout::{LayoutKind, Side, StayLayout};
@@ -208,6 +209,29 @@ pub struct WindSpeed {
     pub step: f64,
 }
 
+impl WindSpeed {
+    /// Every problem of the sweep, with its path (each field by its rule, `to` not below `from`,
+    /// at most `max_speeds` speeds), and its plausibility warnings.
+    pub fn check(&self, max_speeds: usize) -> (Vec<FieldError>, Vec<String>) {
+        let ws = self;
+        let mut e: Vec<FieldError> =
+            [("wind_speed.from", ws.from), ("wind_speed.step", ws.step), ("wind_speed.to", ws.to)].into_iter().filter_map(|(p, v)| fields::check(p, v)).collect();
+        let mut warnings = Vec::new();
+        if ws.to.is_finite() && ws.to < ws.from && e.iter().all(|x| x.field != "wind_speed.to") {
+            e.push(FieldError::new("wind_speed.to", num(ws.to), format!("must be at least wind_speed.from ({})", num(ws.from))));
+        } else if ws.step > 0.0 && ws.step.is_finite() {
+            let count = (ws.to - ws.from) / ws.step + 1.0;
+            if count > max_speeds as f64 {
+                e.push(FieldError::new("wind_speed.step", num(ws.step), format!("gives {} wind speeds, above the limit of {max_speeds}", count.floor())));
+            }
+            if ws.to > 200.0 {
+                warnings.push(format!("wind_speed.to = {} m/s: above 200 m/s, beyond any design wind", num(ws.to)));
+            }
+        }
+        (e, warnings)
+    }
+}
+
 impl Default for WindSpeed {
     fn default() -> Self {
         WindSpeed { from: default_wind_from(), to: default_wind_to(), step: default_wind_step() }
@@ -215,6 +239,62 @@ impl Default for WindSpeed {
 }
 
 impl Section {
+    /// Every problem of the section, with its path: each field by its rule ([`crate::fields`]),
+    /// the mass offset against the mass moment, the frequencies within what the analysis resolves
+    /// and the radius of gyration.
+    pub fn check(&self) -> Vec<FieldError> {
+        use crate::model::validate::{FREQUENCY_RANGE_HZ, MASS_MARGIN};
+        let s = self;
+        let mut e: Vec<FieldError> = [
+            ("section.width", s.width),
+            ("section.mass", s.mass),
+            ("section.mass_moment", s.mass_moment),
+            ("section.heave_frequency_hz", s.heave_frequency_hz),
+            ("section.torsion_frequency_hz", s.torsion_frequency_hz),
+            ("section.heave_damping_ratio", s.heave_damping_ratio),
+            ("section.torsion_damping_ratio", s.torsion_damping_ratio),
+            ("section.elastic_axis", s.elastic_axis),
+            ("section.mass_offset", s.mass_offset),
+            ("section.lateral_damping_ratio", s.lateral_damping_ratio),
+        ]
+        .into_iter()
+        .chain(s.lateral_frequency_hz.map(|f| ("section.lateral_frequency_hz", f)))
+        .filter_map(|(p, v)| fields::check(p, v))
+        .collect();
+        let (lo, hi) = FREQUENCY_RANGE_HZ;
+        let lateral = s.lateral_frequency_hz.map(|f| ("section.lateral_frequency_hz", f));
+        for (p, f) in [("section.heave_frequency_hz", s.heave_frequency_hz), ("section.torsion_frequency_hz", s.torsion_frequency_hz)].into_iter().chain(lateral) {
+            if f > 0.0 && f.is_finite() && !(lo..=hi).contains(&f) {
+                e.push(FieldError::new(p, num(f), format!("must lie in {lo:e} to {hi:e} Hz (check the units)")));
+            }
+        }
+        let sound = s.mass > 0.0 && s.width > 0.0 && s.mass_moment > 0.0;
+        let b = s.width / 2.0;
+        if sound && s.mass_offset.is_finite() {
+            // I_alpha - m (x_alpha b)^2 keeps at least MASS_MARGIN of I_alpha.
+            let static_part = s.mass * (s.mass_offset * b).powi(2);
+            if static_part > s.mass_moment * (1.0 - MASS_MARGIN) {
+                e.push(FieldError::new(
+                    "section.mass_offset",
+                    num(s.mass_offset),
+                    format!(
+                        "m (x_alpha b)^2 = {static_part:.4e} must be below mass_moment (the moment about the elastic axis \
+                         includes it) by at least {MASS_MARGIN:e} of it: else the mass matrix is singular to rounding"
+                    ),
+                ));
+            }
+        }
+        let r2 = s.mass_moment / (s.mass * b * b);
+        if sound && !(r2.is_finite() && (1e-6..=1e6).contains(&r2)) {
+            e.push(FieldError::new(
+                "section.mass_moment",
+                num(s.mass_moment),
+                format!("r_alpha^2 = mass_moment / (mass b^2) = {r2:.3e}: must lie in 1e-6 to 1e6 (a section's is near 0.1 to 1; check the units)"),
+            ));
+        }
+        e
+    }
+
     /// The properties the classical estimates ([`crate::aero::estimates`]) take, with the model's
     /// air density.
     pub fn estimate_properties(&self, air_density: f64) -> crate::aero::estimates::SectionProperties {

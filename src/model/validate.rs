@@ -1,9 +1,42 @@
 //! One validation pass for the whole model, shared by the command line and the page.
 //!
-//! [`parse`] walks the JSON value, reporting every problem at once, each with its JSON path, the
-//! value and the rule (`mesh.sections = 0: must be at least 1`): unknown names, missing fields,
-//! wrong types, non-finite numbers, out-of-range values and sizes beyond [`Limits`]. A model that
-//! passes is returned typed, with physical-plausibility warnings that do not stop a run.
+//! [`parse`] reports every problem at once, each with its JSON path, the value and the rule
+//! (`mesh.sections = 0: must be at least 1`), in two steps that share no rule:
+//!
+//! 1. **Shape** ([`walk`], on the JSON value): names (unknown fields, with the names expected),
+//!    types (a number, a whole number, text, a list, an object), required fields, fields that
+//!    exclude each other (`span` or `spans`, one source of derivatives) and choice names (from
+//!    each enum's [`crate::fields::Choice`] list). CSV text of a table is read here, by the
+//!    table's own reader, which names each cell; its rows then replace the text, so the table is
+//!    read once.
+//! 2. **Rules** ([`check`], on the typed model): each written once, next to the type that owns
+//!    it, and called once from here. The range of every number comes from the one table of fields
+//!    ([`crate::fields::FIELDS`], applied by [`crate::fields::check`]) in the owner's check; the
+//!    rules across fields are the owners' too: [`crate::model::WindSpeed::check`] (`to` not below
+//!    `from`), [`crate::model::Section::check`], [`crate::structure::assembly::validate`] (a
+//!    deck's fields, spans, positions, segments and diaphragms, with
+//!    [`crate::structure::section::geometry::check`] and
+//!    [`crate::structure::segments::check_properties`]), [`crate::model::bridge::members`]
+//!    (towers and stays, [`crate::structure::bridge::validate::check`]),
+//!    [`crate::model::modal::check`] (a modal model's node tables) and
+//!    [`crate::aero::DerivativeTable::validate`]. What stays here is what belongs to the model as a
+//!    whole: the size guards ([`Limits`]), supports against the section's nodes, the loaded line,
+//!    the followed modes, the method against the model's kind, and the scale of a flat plate.
+//!    The builders (the deck's assembly, the bridge) run the same one copy of their rules, so
+//!    that they refuse a bad typed input with the same message.
+//!
+//! When some groups have shape problems, the rest is still checked in the same round
+//! ([`sound_part`]): the model without the single values that are wrong in themselves (a number
+//! written as text, an unknown name) is parsed and checked, or, when that does not parse, the
+//! model without the groups that have problems; so one round names every problem, as before
+//! the rules moved out of the walk.
+//!
+//! The walk is hand-written rather than serde's own errors with `serde_path_to_error` or
+//! `serde_ignored`: `serde_path_to_error` names the path of the first problem only (on
+//! `{"deck": {"span": 300, "width": "40 m", "colour": "red"}, "mesh": {"strips": -1}}` it stops at
+//! `deck.width`, where the walk names all four problems), and `serde_ignored` reports unknown
+//! fields but stops at the first type error too; one round with every problem is what the page
+//! and the command line promise (docs/model-format.md, "Validation").
 
 use serde_json::Value;
 
@@ -41,9 +74,11 @@ impl Limits {
     }
 }
 
-/// Number of spline coefficients of a mesh before end conditions: 4 (strips + 1) (sections + 3).
-pub fn spline_unknowns(strips: usize, sections: usize) -> usize {
-    4usize.saturating_mul(strips.saturating_add(1)).saturating_mul(sections.saturating_add(3))
+/// A value wrong in itself, at `path`: a number (written as text, a fraction for a count) or a
+/// name (an unknown field, a choice that does not exist).
+struct Leaf {
+    path: String,
+    number: bool,
 }
 
 #[derive(Clone, Copy)]
@@ -68,11 +103,23 @@ fn describe(v: &Value) -> String {
 
 struct Walker {
     errors: Vec<FieldError>,
+    /// Paths of single values that are wrong in themselves (a number written as text, an unknown
+    /// name, a choice that does not exist): left out, the rest of their object still parses.
+    leaves: Vec<Leaf>,
+    /// The table read from `derivatives.table.csv`, when it reads: the typed parse takes it as
+    /// rows and columns instead of reading the text again.
+    csv_table: Option<crate::aero::DerivativeTable>,
 }
 
 impl Walker {
     fn err(&mut self, field: &str, value: impl std::fmt::Display, rule: &str) {
         self.errors.push(FieldError::new(field, value, rule));
+    }
+
+    /// As [`Walker::err`] for a value wrong in itself ([`Walker::leaves`]); `number`: a number.
+    fn leaf(&mut self, field: &str, value: impl std::fmt::Display, rule: &str, number: bool) {
+        self.leaves.push(Leaf { path: field.to_string(), number });
+        self.err(field, value, rule);
     }
 
     /// Check that `obj` has only `fields`, that the required ones are present, and their types.
@@ -90,7 +137,7 @@ impl Walker {
         for key in map.keys() {
             if !fields.iter().any(|(f, _, _)| f == key) {
                 let names: Vec<&str> = fields.iter().map(|(f, _, _)| *f).collect();
-                self.err(&join(path, key), describe(&map[key]), &format!("unknown field; expected one of {}", names.join(", ")));
+                self.leaf(&join(path, key), describe(&map[key]), &format!("unknown field; expected one of {}", names.join(", ")), false);
             }
         }
         for (name, kind, required) in fields {
@@ -110,33 +157,24 @@ impl Walker {
         self.kind_as(path, path, v, kind)
     }
 
-    /// Check the type of `v` at `path`, its range by the rule of the field at `rule_path`.
+    /// Check the type of `v` at `path` (a whole number as the field at `rule_path` counts).
     fn kind_as(&mut self, path: &str, rule_path: &str, v: &Value, kind: Kind) {
         match kind {
             Kind::Number => {
-                if let Some(x) = v.as_f64() {
-                    if let Some(rule) = rule(rule_path, x) {
-                        self.err(path, describe(v), &rule);
-                    }
-                } else if !v.is_number() {
+                if !v.is_number() {
                     let rule = if v.is_string() { "must be a number, not text (write 3.5e10, not \"35 GPa\")" } else { "must be a number" };
-                    self.err(path, describe(v), rule);
+                    self.leaf(path, describe(v), rule, true);
                 }
             }
-            Kind::Count => match v.as_u64() {
-                None => {
-                    // The least whole number the field's own rule accepts (0 or 1), said at once
-                    // (the rule of a list entry's field under its template: `towers.sections`).
+            Kind::Count => {
+                if v.as_u64().is_none() {
+                    // Whole numbers from 0 or from 1, as the field counts (its range rule, from
+                    // the field table, is the typed check's: `towers.sections` counts from 1).
                     let template: String = rule_path.split('[').enumerate().map(|(k, part)| if k == 0 { part } else { part.split_once(']').map_or(part, |p| p.1) }).collect();
-                    let least = if rule(&template, 0.0).is_some() { 1 } else { 0 };
-                    self.err(path, describe(v), &format!("must be a whole number, at least {least}"));
+                    let least = if fields::find(&template).is_some_and(|f| f.rule == fields::Rule::AtLeastOne) { 1 } else { 0 };
+                    self.leaf(path, describe(v), &format!("must be a whole number, at least {least}"), true);
                 }
-                Some(n) => {
-                    if let Some(rule) = rule(rule_path, n as f64) {
-                        self.err(path, describe(v), &rule);
-                    }
-                }
-            },
+            }
             Kind::Object => {
                 if !v.is_object() {
                     self.err(path, describe(v), "must be an object");
@@ -144,7 +182,7 @@ impl Walker {
             }
             Kind::Text => {
                 if !v.is_string() {
-                    self.err(path, describe(v), "must be text");
+                    self.leaf(path, describe(v), "must be text", false);
                 }
             }
             Kind::NumberList | Kind::CountList => match v.as_array() {
@@ -167,7 +205,7 @@ impl Walker {
     fn choice<T: Choice>(&mut self, path: &str, v: Option<&Value>) {
         if let Some(v) = v {
             if v.as_str().and_then(T::from_name).is_none() {
-                self.err(path, describe(v), &format!("must be one of {}", T::names().join(", ")));
+                self.leaf(path, describe(v), &format!("must be one of {}", T::names().join(", ")), false);
             }
         }
     }
@@ -191,16 +229,28 @@ fn join(path: &str, key: &str) -> String {
 
 /// Parse and validate a model: every problem at once as [`Error::Invalid`], or the typed model
 /// with plausibility warnings.
+///
+/// The shape comes first ([`walk`]); a model whose shape is sound is parsed into its types once
+/// and its rules checked ([`check`]). When some groups are not sound, the groups that do not need
+/// them are parsed and checked all the same ([`sound_part`]), so one round names every problem.
 pub fn parse(value: &Value, limits: &Limits) -> Result<(Model, Vec<String>), Error> {
-    let errors = walk(value, limits);
-    if !errors.is_empty() {
-        return Err(Error::Invalid(errors));
-    }
-    let value = match value.as_object().and_then(modal_names) {
+    let Walked { mut errors, leaves, csv_table } = walk(value, limits);
+    let mut resolved = match value.as_object().and_then(modal_names) {
         Some(Ok(v)) => v,
         _ => value.clone(),
     };
-    let model: Model = serde_json::from_value(value)
+    // A CSV table is read once, by the walk: its rows and columns replace the text.
+    if let (Some(table), Some(Value::Object(t))) = (csv_table, resolved.pointer_mut("/derivatives/table")) {
+        t.remove("csv");
+        t.insert("reduced_velocity".into(), serde_json::json!(table.reduced_velocity));
+        t.insert("columns".into(), serde_json::json!(table.columns));
+    }
+    if !errors.is_empty() {
+        let more = sound_part(&resolved, &errors, &leaves, limits);
+        errors.extend(more);
+        return Err(Error::Invalid(errors));
+    }
+    let model: Model = serde_json::from_value(resolved)
         .map_err(|e| Error::Invalid(vec![FieldError::new("model", "{...}", e.to_string())]))?;
     let mut warnings = check(&model, limits)?;
     crate::linalg::sort::sort(&mut warnings);
@@ -208,9 +258,125 @@ pub fn parse(value: &Value, limits: &Limits) -> Result<(Model, Vec<String>), Err
     Ok((model, warnings))
 }
 
-/// Every problem of the raw JSON: names, types and rules of each field, group by group.
-fn walk(value: &Value, limits: &Limits) -> Vec<FieldError> {
-    let mut w = Walker { errors: Vec::new() };
+/// Top-level groups whose rules read another group: left out of [`sound_part`] when that one is
+/// (the mesh, supports, loaded line and towers are checked against the deck, the followed modes of
+/// `analysis` against a modal model's modes).
+const NEEDS: [(&str, &str); 8] = [
+    ("mesh", "deck"),
+    ("supports", "deck"),
+    ("loaded_line", "deck"),
+    ("towers", "deck"),
+    ("cables", "deck"),
+    ("stay_layouts", "deck"),
+    ("deck", "mesh"),
+    ("analysis", "modal"),
+];
+
+/// The first name of a path: `deck` for `deck.spans[2]`, `towers` for `towers[0].at`.
+fn group(field: &str) -> &str {
+    field.split(['.', '[']).next().unwrap_or(field)
+}
+
+/// The typed rules of what is sound in `root` when the walk found problems (`errors`): the model
+/// without the values wrong in themselves (`leaves`: each left out, its object parsed without it)
+/// parsed and [`check`]ed, or, when that does not parse, without every group that has a problem
+/// (and those that need it, [`NEEDS`]). Problems at or under a path the walk named are its own.
+fn sound_part<'a>(root: &Value, errors: &'a [FieldError], leaves: &'a [Leaf], limits: &Limits) -> Vec<FieldError> {
+    let Some(map) = root.as_object() else { return Vec::new() };
+    let named = |e: &FieldError| {
+        errors.iter().any(|w| e.field == w.field || e.field.strip_prefix(w.field.as_str()).is_some_and(|rest| rest.starts_with(['.', '['])))
+    };
+    let typed = |value: Value, keep: &dyn Fn(&FieldError) -> bool| -> Option<Vec<FieldError>> {
+        let model = serde_json::from_value::<Model>(value).ok()?;
+        Some(match check(&model, limits) {
+            Err(Error::Invalid(list)) => list.into_iter().filter(|e| !named(e) && keep(e)).collect(),
+            _ => Vec::new(),
+        })
+    };
+    let broken_by = |list: Vec<&'a str>| {
+        let mut broken = list;
+        while let Some(&(g, _)) = NEEDS.iter().find(|(g, need)| broken.contains(need) && !broken.contains(g)) {
+            broken.push(g);
+        }
+        broken
+    };
+    let without = |broken: &[&str]| -> Value {
+        Value::Object(map.iter().filter(|(k, _)| !broken.contains(&k.as_str())).map(|(k, v)| (k.clone(), v.clone())).collect())
+    };
+    let all = broken_by(errors.iter().map(|e| group(&e.field)).collect());
+    if all.iter().any(|g| g.is_empty() || *g == "model") {
+        return Vec::new();
+    }
+    // The groups with a problem beyond a single value left out, and those single values. A
+    // number left out reads as its default (0 for a deck's), so in its group only the range rules
+    // of the other numbers are sure (each a problem of its value alone), not the rules across them.
+    let structural = broken_by(errors.iter().filter(|e| !leaves.iter().any(|l| l.path == e.field)).map(|e| group(&e.field)).collect());
+    let numbers_left_out = broken_by(leaves.iter().filter(|l| l.number).map(|l| group(&l.path)).collect());
+    let mut repaired = without(&structural);
+    for leaf in leaves {
+        remove(&mut repaired, &leaf.path);
+    }
+    let keep = |e: &FieldError| {
+        let g = group(&e.field);
+        !structural.contains(&g) && (!numbers_left_out.contains(&g) || fields::Rule::is_range_words(&e.rule))
+    };
+    if let Some(list) = typed(repaired, &keep) {
+        return list;
+    }
+    typed(without(&all), &|e| !all.contains(&group(&e.field))).unwrap_or_default()
+}
+
+/// Remove the value at `path` (`deck.cross_section.plates[2].thickness`) from `v`, if it is there.
+fn remove(v: &mut Value, path: &str) {
+    let mut parts: Vec<&str> = Vec::new();
+    for dotted in path.split('.') {
+        let mut rest = dotted;
+        if let Some(i) = rest.find('[') {
+            parts.push(&rest[..i]);
+            rest = &rest[i..];
+            parts.extend(rest.split(['[', ']']).filter(|p| !p.is_empty()));
+        } else {
+            parts.push(rest);
+        }
+    }
+    let Some((last, front)) = parts.split_last() else { return };
+    let mut here = v;
+    for p in front {
+        let next = match here {
+            Value::Object(m) => m.get_mut(*p),
+            Value::Array(a) => p.parse::<usize>().ok().and_then(|i| a.get_mut(i)),
+            _ => None,
+        };
+        let Some(next) = next else { return };
+        here = next;
+    }
+    match here {
+        Value::Object(m) => {
+            m.remove(*last);
+        }
+        // A list keeps its length (the indices of the rest stay as written): its bad item
+        // becomes a value the list's type refuses, so the fallback leaves the group out.
+        Value::Array(a) => {
+            if let Some(x) = last.parse::<usize>().ok().and_then(|i| a.get_mut(i)) {
+                *x = Value::Null;
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Every problem of the shape of the raw JSON: names, types, required fields and choices, group
+/// by group (the rules are [`check`]'s).
+/// What [`walk`] found: the problems, the single values among them ([`Walker::leaves`]), and the
+/// table read from CSV text.
+struct Walked {
+    errors: Vec<FieldError>,
+    leaves: Vec<Leaf>,
+    csv_table: Option<crate::aero::DerivativeTable>,
+}
+
+fn walk(value: &Value, limits: &Limits) -> Walked {
+    let mut w = Walker { errors: Vec::new(), leaves: Vec::new(), csv_table: None };
     use Kind::*;
     let mut top = numeric("");
     top.extend([
@@ -231,7 +397,7 @@ fn walk(value: &Value, limits: &Limits) -> Vec<FieldError> {
     ]);
     w.object("", value, &top);
     let Some(root) = value.as_object() else {
-        return w.errors;
+        return Walked { errors: w.errors, leaves: w.leaves, csv_table: None };
     };
     let kinds: Vec<&str> = ["deck", "section", "modal"].into_iter().filter(|k| root.get(*k).is_some()).collect();
     match kinds.as_slice() {
@@ -287,7 +453,7 @@ fn walk(value: &Value, limits: &Limits) -> Vec<FieldError> {
         w.derivatives(d, limits);
     }
     w.bridge(root);
-    w.errors
+    Walked { errors: w.errors, leaves: w.leaves, csv_table: w.csv_table }
 }
 
 /// The flat plate's own fields (they do not belong in a cross-section deck).
@@ -524,14 +690,9 @@ impl Walker {
         }
     }
 
-    /// `wind_speed`: its numbers, and `to` not below `from`.
+    /// `wind_speed`: its numbers (`to` not below `from` is [`crate::model::WindSpeed::check`]'s).
     fn wind_speed(&mut self, s: &Value) {
         self.object("wind_speed", s, &numeric("wind_speed"));
-        if let (Some(from), Some(to)) = (s.get("from").and_then(Value::as_f64), s.get("to").and_then(Value::as_f64)) {
-            if to < from {
-                self.err("wind_speed.to", to, &format!("must be at least wind_speed.from ({from})"));
-            }
-        }
     }
 
     /// `derivatives`: Theodorsen's (which approximation), a measured table or quasi-steady
@@ -641,8 +802,10 @@ impl Walker {
     }
 }
 
-/// Walk `derivatives.table`: its fields and types, then (columns form or CSV text) every problem
-/// of the table itself with its path, so nothing is left to the typed parse's single message.
+/// Walk `derivatives.table`: its fields and types; CSV text is read by the table's own reader
+/// ([`crate::aero::DerivativeTable::from_csv`], every cell named by its path), since the typed
+/// parse could only say that the text failed. The table's rules (rows increasing, columns of
+/// equal length, the row limit) are the typed check's ([`crate::aero::DerivativeTable::validate`]).
 fn table(w: &mut Walker, t: &Value, limits: &Limits) {
     use crate::aero::{DerivativeTable, Extrapolation, Interpolation, TableConvention, TABLE_PATH};
     use Kind::*;
@@ -662,8 +825,6 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
     w.choice::<TableConvention>(&format!("{TABLE_PATH}.convention"), t.get("convention"));
     w.choice::<Interpolation>(&format!("{TABLE_PATH}.interpolation"), t.get("interpolation"));
     w.choice::<Extrapolation>(&format!("{TABLE_PATH}.extrapolation"), t.get("extrapolation"));
-    let too_many = |rows: usize| rows > limits.max_table_rows;
-    let rows_rule = format!("the table may hold at most {} rows", limits.max_table_rows);
     match (t.get("csv"), t.get("reduced_velocity")) {
         (Some(_), Some(_)) => w.err(TABLE_PATH, "{...}", "give either csv or reduced_velocity with columns, not both"),
         (Some(_), None) if t.contains_key("columns") => {
@@ -671,35 +832,23 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
         }
         (None, None) => w.err(&format!("{TABLE_PATH}.reduced_velocity"), "missing", "a table needs reduced_velocity (with columns) or csv"),
         (Some(Value::String(text)), None) => {
+            // A guard before reading the text at all (the typed check limits the rows it holds).
             let lines = text.lines().count();
-            if too_many(lines) {
-                w.err(&format!("{TABLE_PATH}.csv"), format!("{lines} lines"), &rows_rule);
-            } else if let Err(crate::Error::Invalid(list)) = DerivativeTable::from_csv(text, TableConvention::ThisTool) {
-                w.errors.extend(list);
+            if lines > limits.max_table_rows {
+                w.err(&format!("{TABLE_PATH}.csv"), format!("{lines} lines"), &format!("the table may hold at most {} rows", limits.max_table_rows));
+            } else {
+                match DerivativeTable::from_csv(text, TableConvention::ThisTool) {
+                    Ok(table) => w.csv_table = Some(table),
+                    Err(crate::Error::Invalid(list)) => w.errors.extend(list),
+                    Err(other) => w.err(&format!("{TABLE_PATH}.csv"), "(text)", &other.to_string()),
+                }
             }
         }
-        (None, Some(Value::Array(rows))) => {
-            if too_many(rows.len()) {
-                w.err(&format!("{TABLE_PATH}.reduced_velocity"), format!("{} rows", rows.len()), &rows_rule);
-                return;
-            }
-            let Some(columns) = t.get("columns").and_then(Value::as_object) else { return };
-            let mut numeric = true;
-            for (name, c) in columns {
-                w.kind(&format!("{TABLE_PATH}.columns.{name}"), c, NumberList);
-                numeric &= c.as_array().is_some_and(|a| a.iter().all(Value::is_number));
-            }
-            numeric &= rows.iter().all(Value::is_number);
-            if numeric {
-                let f = |a: &[Value]| a.iter().filter_map(Value::as_f64).collect::<Vec<f64>>();
-                let table = DerivativeTable {
-                    convention: TableConvention::ThisTool,
-                    interpolation: Default::default(),
-                    extrapolation: Default::default(),
-                    reduced_velocity: f(rows),
-                    columns: columns.iter().map(|(k, v)| (k.clone(), f(v.as_array().map_or(&[][..], |a| a)))).collect(),
-                };
-                w.errors.extend(table.validate());
+        (None, Some(Value::Array(_))) => {
+            if let Some(columns) = t.get("columns").and_then(Value::as_object) {
+                for (name, c) in columns {
+                    w.kind(&format!("{TABLE_PATH}.columns.{name}"), c, NumberList);
+                }
             }
         }
         _ => {} // wrong types, reported by `object` above
@@ -765,25 +914,11 @@ fn deck_scale(d: &crate::model::Deck) -> Vec<FieldError> {
     e
 }
 
-fn apply(errors: &mut Vec<FieldError>, path: &str, value: f64) {
-    if let Some(r) = rule(path, value) {
-        errors.push(FieldError::new(path, num(value), r));
-    }
-}
-
-/// The checks of a flat plate deck: its fields, scale rules, strips and given positions.
-fn check_plate(d: &crate::model::Deck, m: &crate::model::Mesh, limits: &Limits, e: &mut Vec<FieldError>, warnings: &mut Vec<String>) {
-    let before = e.len();
-    let lengths = crate::structure::spans::span_lengths(d, e);
-    for (p, v) in [
-        ("deck.width", d.width),
-        ("deck.thickness", d.thickness),
-        ("deck.young_modulus", d.young_modulus),
-        ("deck.density", d.density),
-        ("deck.poisson_ratio", d.poisson_ratio),
-    ] {
-        apply(e, p, v);
-    }
+/// The checks of a flat plate deck beyond the structure step's own: its scale rules and
+/// plausibility warnings. Its fields, spans, strips, given positions, segments and diaphragms are
+/// the structure step's rules ([`crate::structure::assembly::validate`], the one copy, which the
+/// deck's builder runs too).
+fn check_plate(d: &crate::model::Deck, m: &crate::model::Mesh, e: &mut Vec<FieldError>, warnings: &mut Vec<String>) {
     if d.poisson_ratio > 0.45 && d.poisson_ratio < 0.5 {
         warnings.push(format!("deck.poisson_ratio = {}: above 0.45, nearly incompressible", num(d.poisson_ratio)));
     }
@@ -793,28 +928,23 @@ fn check_plate(d: &crate::model::Deck, m: &crate::model::Mesh, limits: &Limits, 
             num(d.thickness)
         ));
     }
-    if e.len() == before {
-        // The scale rules on the longest span.
-        let longest = lengths.iter().fold(0.0f64, |a, &b| a.max(b));
-        e.extend(deck_scale(&crate::model::Deck { span: longest, ..d.clone() }));
+    let before = e.len();
+    if let Err(Error::Invalid(list)) = crate::structure::assembly::validate(d, m) {
+        // The assembly's hard ceiling of unknowns is said by the size guard of [`check`].
+        e.extend(list.into_iter().filter(|x| x.field != "mesh.sections" || !x.rule.contains("more than")));
     }
-    apply(e, "mesh.strips", m.strips as f64);
-    apply(e, "mesh.sections", m.sections as f64);
-    // Given nodal lines, knots and per-span counts (count, order, ends, joints), with the
-    // assembly's own rules; only when the counts they are checked against are sound.
-    let sound = m.strips >= 1 && m.sections >= 1 && spline_unknowns(m.strips, m.sections) <= limits.max_unknowns;
-    if sound {
-        if let Err(Error::Invalid(list)) = crate::structure::assembly::validate(d, m) {
-            e.extend(list.into_iter().filter(|x| {
-                x.field.starts_with("mesh.") && !x.rule.contains("more than") || x.field.starts_with("deck.diaphragms") || x.field.starts_with("deck.segments")
-            }));
-        }
+    let plate_fields = ["deck.span", "deck.spans", "deck.width", "deck.thickness", "deck.young_modulus", "deck.density", "deck.poisson_ratio"];
+    if !e[before..].iter().any(|x| plate_fields.iter().any(|f| x.field.starts_with(f))) {
+        // The scale rules on the longest span.
+        let longest = d.span_lengths().iter().fold(0.0f64, |a, &b| a.max(b));
+        e.extend(deck_scale(&crate::model::Deck { span: longest, ..d.clone() }));
     }
 }
 
-/// Range and consistency checks on a typed model (also run by [`crate::analysis::run`] and
+/// Every rule of a typed model (see the module doc): the range of each number and the rules
+/// across fields, each called once from here; also run by [`crate::analysis::run`] and
 /// [`crate::analysis::modes`], since a typed model may hold NaN, infinities or a zero step that
-/// JSON cannot); returns plausibility warnings.
+/// JSON cannot. Returns plausibility warnings.
 pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
     let mut f = Findings::default();
     if let Some(d) = &model.deck {
@@ -823,7 +953,7 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
         let m = &model.mesh;
         let lines = match &d.cross_section {
             None => {
-                check_plate(d, m, limits, &mut e, &mut warnings);
+                check_plate(d, m, &mut e, &mut warnings);
                 if let Some(line) = model.loaded_line {
                     if line > m.strips {
                         e.push(FieldError::new("loaded_line", line, format!("must be at most the number of strips ({})", m.strips)));
@@ -836,7 +966,6 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
                 // The structure step's own checks: the section, its materials, spans and knots;
                 // only when the size guard below passes (they lay out every nodal line: a plate
                 // of 1e9 strips would fill the memory before the guard said a word).
-                apply(&mut e, "mesh.sections", m.sections as f64);
                 if 4usize.saturating_mul(lines).saturating_mul(m.sections.saturating_add(3)) <= limits.max_unknowns {
                     if let Err(Error::Invalid(list)) = crate::structure::assembly::validate(d, m) {
                         e.extend(list.into_iter().filter(|x| x.field != "mesh.sections" || !x.rule.contains("more than")));
@@ -911,13 +1040,15 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
         f.warnings = warnings;
     }
     if let Some(s) = &model.section {
-        f.section(s);
+        f.errors.extend(s.check());
     }
     if let Some(m) = &model.modal {
         f.modal(m, &model.analysis);
     }
     f.air_and_modes(model, limits);
-    f.wind_speed(&model.wind_speed, limits);
+    let (errors, warnings) = model.wind_speed.check(limits.max_wind_speeds);
+    f.errors.extend(errors);
+    f.warnings.extend(warnings);
     f.analysis(&model.analysis, limits);
     f.bridge(model);
     match &model.derivatives {
@@ -946,71 +1077,11 @@ struct Findings {
 impl Findings {
     /// The field's rule from [`crate::fields::FIELDS`], if `value` breaks it.
     fn rule(&mut self, path: &str, value: f64) {
-        if let Some(r) = rule(path, value) {
-            self.errors.push(FieldError::new(path, num(value), r));
-        }
+        self.errors.extend(fields::check(path, value));
     }
 
     fn error(&mut self, field: impl Into<String>, value: impl std::fmt::Display, rule: impl Into<String>) {
         self.errors.push(FieldError::new(field, value, rule));
-    }
-
-    /// The section's fields, its mass offset against the mass moment, its frequencies and its
-    /// radius of gyration, each in what the analysis resolves.
-    fn section(&mut self, s: &crate::model::Section) {
-        for (p, v) in [
-            ("section.width", s.width),
-            ("section.mass", s.mass),
-            ("section.mass_moment", s.mass_moment),
-            ("section.heave_frequency_hz", s.heave_frequency_hz),
-            ("section.torsion_frequency_hz", s.torsion_frequency_hz),
-            ("section.heave_damping_ratio", s.heave_damping_ratio),
-            ("section.torsion_damping_ratio", s.torsion_damping_ratio),
-            ("section.elastic_axis", s.elastic_axis),
-            ("section.lateral_damping_ratio", s.lateral_damping_ratio),
-        ] {
-            self.rule(p, v);
-        }
-        let lateral = s.lateral_frequency_hz.map(|f| ("section.lateral_frequency_hz", f));
-        if let Some((p, f)) = lateral {
-            self.rule(p, f);
-        }
-        self.mass_offset(s);
-        let (lo, hi) = FREQUENCY_RANGE_HZ;
-        for (p, f) in [("section.heave_frequency_hz", s.heave_frequency_hz), ("section.torsion_frequency_hz", s.torsion_frequency_hz)].into_iter().chain(lateral) {
-            if f > 0.0 && !(lo..=hi).contains(&f) {
-                self.error(p, num(f), format!("must lie in {lo:e} to {hi:e} Hz (check the units)"));
-            }
-        }
-        let b = s.width / 2.0;
-        let r2 = s.mass_moment / (s.mass * b * b);
-        if s.mass > 0.0 && s.width > 0.0 && s.mass_moment > 0.0 && !(r2.is_finite() && (1e-6..=1e6).contains(&r2)) {
-            self.error(
-                "section.mass_moment",
-                num(s.mass_moment),
-                format!("r_alpha^2 = mass_moment / (mass b^2) = {r2:.3e}: must lie in 1e-6 to 1e6 (a section's is near 0.1 to 1; check the units)"),
-            );
-        }
-    }
-
-    /// `I_alpha - m (x_alpha b)^2` keeps at least [`MASS_MARGIN`] of `I_alpha`.
-    fn mass_offset(&mut self, s: &crate::model::Section) {
-        if !s.mass_offset.is_finite() {
-            self.error("section.mass_offset", num(s.mass_offset), "must be a finite number");
-        } else if s.mass > 0.0 && s.width > 0.0 && s.mass_moment > 0.0 {
-            let b = s.width / 2.0;
-            let static_part = s.mass * (s.mass_offset * b).powi(2);
-            if static_part > s.mass_moment * (1.0 - MASS_MARGIN) {
-                self.error(
-                    "section.mass_offset",
-                    num(s.mass_offset),
-                    format!(
-                        "m (x_alpha b)^2 = {static_part:.4e} must be below mass_moment (the moment about the elastic axis \
-                         includes it) by at least {MASS_MARGIN:e} of it: else the mass matrix is singular to rounding"
-                    ),
-                );
-            }
-        }
     }
 
     /// The number of modes, the air density and the structural damping.
@@ -1024,28 +1095,6 @@ impl Findings {
             self.warnings.push(format!("air_density = {} kg/m3: far from air at sea level (1.2 kg/m3)", num(model.air_density)));
         }
         self.rule("damping_ratio", model.damping_ratio);
-    }
-
-    /// The sweep: its fields, `to` not below `from`, and at most `max_wind_speeds` speeds.
-    fn wind_speed(&mut self, ws: &crate::model::WindSpeed, limits: &Limits) {
-        self.rule("wind_speed.from", ws.from);
-        self.rule("wind_speed.step", ws.step);
-        self.rule("wind_speed.to", ws.to);
-        if ws.to.is_finite() && ws.to < ws.from && self.errors.iter().all(|x| x.field != "wind_speed.to") {
-            self.error("wind_speed.to", num(ws.to), format!("must be at least wind_speed.from ({})", num(ws.from)));
-        } else if ws.step > 0.0 && ws.step.is_finite() {
-            let count = (ws.to - ws.from) / ws.step + 1.0;
-            if count > limits.max_wind_speeds as f64 {
-                self.error(
-                    "wind_speed.step",
-                    num(ws.step),
-                    format!("gives {} wind speeds, above the limit of {}", count.floor(), limits.max_wind_speeds),
-                );
-            }
-            if ws.to > 200.0 {
-                self.warnings.push(format!("wind_speed.to = {} m/s: above 200 m/s, beyond any design wind", num(ws.to)));
-            }
-        }
     }
 
     /// The followed modes (numbered from 1, each once, within the limit) and the cut-off.
@@ -1151,5 +1200,104 @@ impl Findings {
         } else {
             self.errors.extend(t.validate());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn seed() -> Value {
+        crate::model::examples::example("seed-plate").unwrap()
+    }
+
+    /// The problems of `v` in one round, as `(path, rule)`.
+    fn problems(v: &Value) -> Vec<(String, String)> {
+        match parse(v, &Limits::default()) {
+            Err(Error::Invalid(list)) => list.into_iter().map(|e| (e.field, e.rule)).collect(),
+            Err(other) => panic!("not an input error: {other}"),
+            Ok(_) => panic!("accepted"),
+        }
+    }
+
+    fn has(list: &[(String, String)], field: &str, phrase: &str) -> bool {
+        list.iter().any(|(f, r)| f == field && r.contains(phrase))
+    }
+
+    /// The rules that moved out of the walk to their types (`wind_speed.to` at least `from`, the
+    /// table's rows, each number's range) still fire, with their paths, in the same round as the
+    /// walk's own problems elsewhere and in the same group (a number written as text).
+    #[test]
+    fn moved_rules_fire_in_the_same_round_as_shape_problems() {
+        let mut v = seed();
+        v["colour"] = json!("red");
+        v["deck"]["thickness"] = json!("1 m");
+        v["deck"]["span"] = json!(0);
+        v["mesh"]["sections"] = json!(0);
+        v["wind_speed"] = json!({"from": 50, "to": 10, "step": 1});
+        v["derivatives"] = json!({"table": {"convention": "this_tool", "reduced_velocity": [2, 1], "columns": {"H1": [0.1, 0.2]}}});
+        let list = problems(&v);
+        for (field, phrase) in [
+            ("colour", "unknown field"),
+            ("deck.thickness", "not text"),
+            ("deck.span", "greater than 0"),
+            ("mesh.sections", "at least 1"),
+            ("wind_speed.to", "at least wind_speed.from (50)"),
+            ("derivatives.table.reduced_velocity[1]", ""),
+        ] {
+            assert!(has(&list, field, phrase), "{field} ({phrase}) not in {list:?}");
+        }
+        // The thickness left out reads as 0: no rule of it beyond the walk's.
+        assert_eq!(list.iter().filter(|(f, _)| f == "deck.thickness").count(), 1, "{list:?}");
+    }
+
+    /// A number left out of its group makes that group's rules across fields unsure: with the
+    /// width written as text, the given nodal lines (ending at the true width, 40 m) are not
+    /// measured against a width of 0, while the range of another field is still named.
+    #[test]
+    fn a_number_left_out_gives_no_rule_across_fields() {
+        let mut v = seed();
+        v["deck"]["width"] = json!("40 m");
+        v["deck"]["density"] = json!(-1);
+        v["mesh"]["nodal_lines"] = json!([0, 20, 40]);
+        let list = problems(&v);
+        assert!(has(&list, "deck.width", "not text"), "{list:?}");
+        assert!(has(&list, "deck.density", "greater than 0"), "{list:?}");
+        assert!(list.iter().all(|(f, _)| !f.starts_with("mesh.nodal_lines") && f != "deck"), "{list:?}");
+    }
+
+    /// A group whose shape is wrong beyond one value (spans not a list) is left out with the
+    /// groups checked against it; the other groups' rules still fire, and nothing is said of a
+    /// span the model did not write.
+    #[test]
+    fn a_broken_group_is_left_out_and_the_rest_still_checked() {
+        let mut v = seed();
+        v["deck"].as_object_mut().unwrap().remove("span");
+        v["deck"]["spans"] = json!("300 m");
+        v["wind_speed"] = json!({"from": 50, "to": 10});
+        v["section"] = Value::Null;
+        let list = problems(&v);
+        assert!(has(&list, "deck.spans", "list of span lengths"), "{list:?}");
+        assert!(has(&list, "wind_speed.to", "at least wind_speed.from"), "{list:?}");
+        assert!(list.iter().all(|(f, _)| f != "deck.span"), "{list:?}");
+    }
+
+    /// CSV text is read once, by the walk: the parsed model holds the table the table's own
+    /// reader gives (its rows and columns, with the model's interpolation), and a bad cell is
+    /// named by its path.
+    #[test]
+    fn a_csv_table_is_read_once_with_its_paths() {
+        let csv = "U/fB, H1, A2\n2, -1.0, 0.1\n4, -2.0, 0.2\n6, -3.5, 0.25";
+        let mut v = seed();
+        v["derivatives"] = json!({"table": {"convention": "this_tool", "interpolation": "linear", "csv": csv}});
+        let (model, _) = parse(&v, &Limits::default()).unwrap();
+        let crate::model::Derivatives::Table(t) = &model.derivatives else { panic!("not a table") };
+        let read = crate::aero::DerivativeTable::from_csv(csv, crate::aero::TableConvention::ThisTool).unwrap();
+        assert_eq!((&t.reduced_velocity, &t.columns), (&read.reduced_velocity, &read.columns));
+        assert_eq!(t.interpolation, crate::aero::Interpolation::Linear);
+        v["derivatives"]["table"]["csv"] = json!("U/fB, H1\n2, -1.0\n4, x");
+        let list = problems(&v);
+        assert!(list.iter().any(|(f, _)| f == "derivatives.table.columns.H1[1]"), "{list:?}");
     }
 }

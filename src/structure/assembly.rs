@@ -370,6 +370,8 @@ pub fn validate(deck: &Deck, mesh: &Mesh) -> Result<Discretisation> {
                     errors.push(FieldError::new(field, value, rule));
                 }
             }
+            // A flat plate's materials are its towers' and stays'.
+            errors.extend(geometry::check_materials("deck.materials", &deck.materials));
             lines_count = mesh.strips.saturating_add(1);
             // Positions are checked against their count, so only when that count is sound.
             if (1..=MAX_UNKNOWNS).contains(&mesh.strips) {

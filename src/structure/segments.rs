@@ -258,16 +258,7 @@ pub fn check_properties(
                         errors.push(FieldError::new(format!("{path}.{name}"), num(v), "belongs to a flat plate deck: a cross-section's segment gives materials, plates or line_masses"));
                     }
                 }
-                for (name, m) in &s.materials {
-                    let p = format!("{path}.materials.{name}");
-                    for (field, v) in [("young_modulus", Some(m.young_modulus)), ("poisson_ratio", Some(m.poisson_ratio)), ("density", Some(m.density)), ("young_modulus_across", m.young_modulus_across), ("shear_modulus", m.shear_modulus)] {
-                        if let Some(v) = v {
-                            if let Some(r) = rule(&format!("deck.materials.*.{field}"), v) {
-                                errors.push(FieldError::new(format!("{p}.{field}"), num(v), r));
-                            }
-                        }
-                    }
-                }
+                errors.extend(crate::structure::section::geometry::check_materials(&format!("{path}.materials"), &s.materials));
                 for (i, change) in s.plates.iter().enumerate() {
                     let p = format!("{path}.plates[{i}]");
                     if change.plate >= section.plates.len() {

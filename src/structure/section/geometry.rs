@@ -302,8 +302,15 @@ pub fn check(section: &CrossSection, materials: &BTreeMap<String, Material>) -> 
             }
         }
     }
+    e.extend(check_materials("deck.materials", materials));
+    e
+}
+
+/// Every problem of the materials at `path` (`deck.materials`, or a segment's), each field by its
+/// rule (`deck.materials.*` in [`crate::fields::FIELDS`]).
+pub fn check_materials(path: &str, materials: &BTreeMap<String, Material>) -> Vec<FieldError> {
+    let mut e = Vec::new();
     for (name, m) in materials {
-        let path = format!("deck.materials.{name}");
         for (field, v) in [
             ("young_modulus", Some(m.young_modulus)),
             ("poisson_ratio", Some(m.poisson_ratio)),
@@ -311,11 +318,7 @@ pub fn check(section: &CrossSection, materials: &BTreeMap<String, Material>) -> 
             ("young_modulus_across", m.young_modulus_across),
             ("shear_modulus", m.shear_modulus),
         ] {
-            if let Some(v) = v {
-                if let Some(r) = rule(&format!("deck.materials.*.{field}"), v) {
-                    e.push(FieldError::new(format!("{path}.{field}"), num(v), r));
-                }
-            }
+            e.extend(v.and_then(|v| crate::fields::check_at(&format!("deck.materials.*.{field}"), format!("{path}.{name}.{field}"), v)));
         }
     }
     e
