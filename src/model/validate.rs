@@ -1253,18 +1253,18 @@ mod tests {
     }
 
     /// A number left out of its group makes that group's rules across fields unsure: with the
-    /// width written as text, the given nodal lines (ending at the true width, 40 m) are not
-    /// measured against a width of 0, while the range of another field is still named.
+    /// width written as text (left out, it reads as 0), a segment 0.5 m thick is not said to be
+    /// thicker than the deck is wide, while the range of another field is still named.
     #[test]
     fn a_number_left_out_gives_no_rule_across_fields() {
         let mut v = seed();
         v["deck"]["width"] = json!("40 m");
         v["deck"]["density"] = json!(-1);
-        v["mesh"]["nodal_lines"] = json!([0, 20, 40]);
+        v["deck"]["segments"] = json!([{"from": 0, "to": 100, "thickness": 0.5}]);
         let list = problems(&v);
         assert!(has(&list, "deck.width", "not text"), "{list:?}");
         assert!(has(&list, "deck.density", "greater than 0"), "{list:?}");
-        assert!(list.iter().all(|(f, _)| !f.starts_with("mesh.nodal_lines") && f != "deck"), "{list:?}");
+        assert!(list.iter().all(|(f, _)| !f.starts_with("deck.segments") && f != "deck"), "{list:?}");
     }
 
     /// A group whose shape is wrong beyond one value (spans not a list) is left out with the
