@@ -275,9 +275,9 @@ pub fn name(f: &Field) -> &'static str {
 }
 
 /// The range rule of a numeric field, by JSON path; `None` when `value` obeys it (or the path is
-/// not a numeric field: lists such as `mesh.knots[2]` are checked where they are read). Used on
-/// raw JSON by [`crate::model::validate::parse`], on typed models by
-/// [`crate::model::validate::check`] and by the structure step on its own inputs.
+/// not a numeric field: lists such as `mesh.knots[2]` are checked where they are read). Applied
+/// to typed values only ([`check`], [`check_at`]), by the check of the type that owns the field,
+/// which [`crate::model::validate::check`] calls once; the walk over the JSON checks the shape.
 pub fn rule(path: &str, value: f64) -> Option<String> {
     if !value.is_finite() {
         return Some(NOT_FINITE.into());

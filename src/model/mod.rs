@@ -243,7 +243,7 @@ impl Section {
     /// the mass offset against the mass moment, the frequencies within what the analysis resolves
     /// and the radius of gyration.
     pub fn check(&self) -> Vec<FieldError> {
-        use crate::model::validate::{FREQUENCY_RANGE_HZ, MASS_MARGIN};
+        use crate::model::validate::{resolved_frequency, MASS_MARGIN};
         let s = self;
         let mut e: Vec<FieldError> = [
             ("section.width", s.width),
@@ -261,12 +261,9 @@ impl Section {
         .chain(s.lateral_frequency_hz.map(|f| ("section.lateral_frequency_hz", f)))
         .filter_map(|(p, v)| fields::check(p, v))
         .collect();
-        let (lo, hi) = FREQUENCY_RANGE_HZ;
         let lateral = s.lateral_frequency_hz.map(|f| ("section.lateral_frequency_hz", f));
         for (p, f) in [("section.heave_frequency_hz", s.heave_frequency_hz), ("section.torsion_frequency_hz", s.torsion_frequency_hz)].into_iter().chain(lateral) {
-            if f > 0.0 && f.is_finite() && !(lo..=hi).contains(&f) {
-                e.push(FieldError::new(p, num(f), format!("must lie in {lo:e} to {hi:e} Hz (check the units)")));
-            }
+            e.extend(resolved_frequency(p, f));
         }
         let sound = s.mass > 0.0 && s.width > 0.0 && s.mass_moment > 0.0;
         let b = s.width / 2.0;

@@ -205,10 +205,7 @@ pub fn check(m: &ModalModel) -> Vec<FieldError> {
         if let Some(z) = mode.damping_ratio {
             rule(&mut e, "modal.modes.damping_ratio", format!("{mp}.damping_ratio"), z);
         }
-        let (lo, hi) = crate::model::validate::FREQUENCY_RANGE_HZ;
-        if mode.frequency_hz > 0.0 && !(lo..=hi).contains(&mode.frequency_hz) {
-            e.push(FieldError::new(format!("{mp}.frequency_hz"), num(mode.frequency_hz), format!("must lie in {lo:e} to {hi:e} Hz (check the units)")));
-        }
+        e.extend(crate::model::validate::resolved_frequency(&format!("{mp}.frequency_hz"), mode.frequency_hz));
         let mut given = 0;
         for (name, v) in [("lateral", &mode.lateral), ("vertical", &mode.vertical), ("torsion", &mode.torsion)] {
             if v.is_empty() {

@@ -42,7 +42,7 @@ use serde_json::Value;
 
 use crate::error::{Error, FieldError};
 use crate::fields;
-pub use crate::fields::{num, rule};
+use crate::fields::num;
 use crate::fields::Choice;
 use crate::model::{AeroLoad, Method, Model, NamedSupport, Restraint, Support, TheodorsenKind};
 
@@ -859,6 +859,13 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
 /// a slender deck's bending is lost to rounding against its membrane stiffness and the modes come
 /// out at 0 Hz (stiffness below rounding) or the matrices overflow; no structure is there.
 pub const FREQUENCY_RANGE_HZ: (f64, f64) = (1e-4, 1e6);
+
+/// The problem of a positive, finite natural frequency `f` [Hz] at `path` outside
+/// [`FREQUENCY_RANGE_HZ`] (a section's, a modal model's mode's); its range rule is the field's.
+pub fn resolved_frequency(path: &str, f: f64) -> Option<FieldError> {
+    let (lo, hi) = FREQUENCY_RANGE_HZ;
+    (f > 0.0 && f.is_finite() && !(lo..=hi).contains(&f)).then(|| FieldError::new(path, num(f), format!("must lie in {lo:e} to {hi:e} Hz (check the units)")))
+}
 
 /// Smallest share of `mass_moment` left for the moment about the mass centre,
 /// `I_alpha - m (x_alpha b)^2`: closer, the section's mass matrix is singular to rounding and its
