@@ -36,7 +36,10 @@
 //! `{"deck": {"span": 300, "width": "40 m", "colour": "red"}, "mesh": {"strips": -1}}` it stops at
 //! `deck.width`, where the walk names all four problems), and `serde_ignored` reports unknown
 //! fields but stops at the first type error too; one round with every problem is what the page
-//! and the command line promise (docs/model-format.md, "Validation").
+//! and the command line promise (docs/model-format.md). The walk is also the smaller: the module
+//! (`cargo build --release --target wasm32-unknown-unknown --lib --no-default-features`, before
+//! wasm-bindgen) is 2 607 017 bytes with it, 2 792 105 with the walk removed and the typed parse
+//! through `serde_path_to_error` (its wrapper is instantiated for every type of the model).
 
 use serde_json::Value;
 
