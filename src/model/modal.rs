@@ -172,11 +172,7 @@ impl ModalModel {
 pub fn check(m: &ModalModel) -> Vec<FieldError> {
     let mut e = Vec::new();
     let p = MODAL_PATH;
-    let rule = |e: &mut Vec<FieldError>, field: &str, path: String, v: f64| {
-        if let Some(r) = fields::rule(field, v) {
-            e.push(FieldError::new(path, num(v), r));
-        }
-    };
+    let rule = |e: &mut Vec<FieldError>, field: &str, path: String, v: f64| e.extend(fields::check_at(field, path, v));
     rule(&mut e, "modal.width", format!("{p}.width"), m.width);
     rule(&mut e, "modal.elastic_axis", format!("{p}.elastic_axis"), m.elastic_axis);
     let n = m.positions.len();
@@ -241,9 +237,7 @@ fn check_segments(m: &ModalModel, e: &mut Vec<FieldError>) {
     let mut previous_end: Option<usize> = None;
     for (i, s) in m.segments.iter().enumerate() {
         let sp = format!("{MODAL_PATH}.segments[{i}]");
-        if let Some(r) = fields::rule("modal.segments.width", s.width) {
-            e.push(FieldError::new(format!("{sp}.width"), num(s.width), r));
-        }
+        e.extend(fields::check_at("modal.segments.width", format!("{sp}.width"), s.width));
         let mut end = |name: &str, y: f64| {
             let node = m.node_at(y);
             if !y.is_finite() {

@@ -5,7 +5,7 @@
 
 use super::{Cable, DeckGeometry, Elastic, Tower};
 use crate::error::{Error, FieldError};
-use crate::fields::{num, rule};
+use crate::fields::num;
 use crate::structure::assembly::MAX_UNKNOWNS;
 use crate::Result;
 
@@ -35,11 +35,7 @@ pub fn check(
     let mut e = Vec::new();
     let nodes = deck.nodes.len();
     let length = deck.length;
-    let number = |e: &mut Vec<FieldError>, template: &str, path: String, v: f64| {
-        if let Some(r) = rule(template, v) {
-            e.push(FieldError::new(path, num(v), r));
-        }
-    };
+    let number = |e: &mut Vec<FieldError>, template: &str, path: String, v: f64| e.extend(crate::fields::check_at(template, path, v));
     let on_deck = format!("must lie on the deck, from 0 to {} m", num(length));
     let (ea, ra) = (deck.axial_stiffness, deck.mass_per_length);
     let scaled = ea.is_finite() && ea > 0.0 && ra.is_finite() && ra > 0.0 && length.is_finite() && length > 0.0;
