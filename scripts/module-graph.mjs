@@ -16,7 +16,8 @@ const LAYERS = [
   ['model'],
   ['flutter', 'aero', 'structure'],
   ['linalg'],
-  ['fields', 'error'],
+  ['fields'], // its checks give error values (FieldError)
+  ['error'],
 ];
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', 'src');
 const layer = new Map(LAYERS.flatMap((names, i) => names.map((n) => [n, i])));
