@@ -340,7 +340,7 @@ fn bad_modal_input_is_named_by_field() {
 
     let mut v = ok.clone();
     v["modal"]["modes"][1]["generalized_mass"] = json!(0.0);
-    assert!(has(&errors(&v), "modal.modes[1].generalized_mass = 0: must be greater than 0"), "{:?}", errors(&v));
+    assert!(has(&errors(&v), "modal.modes[1].generalized_mass = 0.0: must be greater than 0"), "{:?}", errors(&v));
 
     let mut v = ok.clone();
     v["analysis"]["modes"] = json!(["T1", "T9"]);

@@ -249,13 +249,20 @@ pub fn parse(value: &Value, limits: &Limits) -> Result<(Model, Vec<String>), Err
         t.insert("columns".into(), serde_json::json!(table.columns));
     }
     if !errors.is_empty() {
-        let more = sound_part(&resolved, &errors, &leaves, limits);
+        let mut more = sound_part(&resolved, &errors, &leaves, limits);
+        as_written(value, &mut more);
         errors.extend(more);
         return Err(Error::Invalid(errors));
     }
     let model: Model = serde_json::from_value(resolved)
         .map_err(|e| Error::Invalid(vec![FieldError::new("model", "{...}", e.to_string())]))?;
-    let mut warnings = check(&model, limits)?;
+    let mut warnings = match check(&model, limits) {
+        Err(Error::Invalid(mut list)) => {
+            as_written(value, &mut list);
+            return Err(Error::Invalid(list));
+        }
+        other => other?,
+    };
     crate::linalg::sort::sort(&mut warnings);
     warnings.dedup();
     Ok((model, warnings))
@@ -329,19 +336,47 @@ fn sound_part<'a>(root: &Value, errors: &'a [FieldError], leaves: &'a [Leaf], li
     typed(without(&all), &|e| !all.contains(&group(&e.field))).unwrap_or_default()
 }
 
-/// Remove the value at `path` (`deck.cross_section.plates[2].thickness`) from `v`, if it is there.
-fn remove(v: &mut Value, path: &str) {
+/// The steps of a path (`deck.cross_section.plates[2].thickness`: `deck`, `cross_section`,
+/// `plates`, `2`, `thickness`).
+fn steps(path: &str) -> Vec<&str> {
     let mut parts: Vec<&str> = Vec::new();
     for dotted in path.split('.') {
-        let mut rest = dotted;
-        if let Some(i) = rest.find('[') {
-            parts.push(&rest[..i]);
-            rest = &rest[i..];
-            parts.extend(rest.split(['[', ']']).filter(|p| !p.is_empty()));
-        } else {
-            parts.push(rest);
+        match dotted.find('[') {
+            Some(i) => {
+                parts.push(&dotted[..i]);
+                parts.extend(dotted[i..].split(['[', ']']).filter(|p| !p.is_empty()));
+            }
+            None => parts.push(dotted),
         }
     }
+    parts
+}
+
+/// The value at `path` in `v`, if it is there.
+fn at<'v>(v: &'v Value, path: &str) -> Option<&'v Value> {
+    steps(path).into_iter().try_fold(v, |here, p| match here {
+        Value::Object(m) => m.get(p),
+        Value::Array(a) => p.parse::<usize>().ok().and_then(|i| a.get(i)),
+        _ => None,
+    })
+}
+
+/// Each range problem's value as the model writes it (`0.0`, `1e-300`), where its path holds
+/// that number in `root` (the typed checks print the typed value, `0`; a number alone against
+/// its field's range reads best as the user wrote it, as the messages always have).
+fn as_written(root: &Value, errors: &mut [FieldError]) {
+    for e in errors.iter_mut().filter(|e| fields::Rule::is_range_words(&e.rule)) {
+        if let (Some(x), Ok(typed)) = (at(root, &e.field).filter(|x| x.is_number()), e.value.parse::<f64>()) {
+            if x.as_f64() == Some(typed) {
+                e.value = x.to_string();
+            }
+        }
+    }
+}
+
+/// Remove the value at `path` (`deck.cross_section.plates[2].thickness`) from `v`, if it is there.
+fn remove(v: &mut Value, path: &str) {
+    let parts = steps(path);
     let Some((last, front)) = parts.split_last() else { return };
     let mut here = v;
     for p in front {
