@@ -66,23 +66,48 @@ pub enum Rule {
 }
 
 impl Rule {
+    /// Every rule, for [`Rule::is_range_words`].
+    const ALL: [Rule; 7] = [Rule::Positive, Rule::AtLeastOne, Rule::AtLeastZero, Rule::DampingRatio, Rule::PoissonRatio, Rule::OnSection, Rule::Finite];
+
+    /// The rule in words.
+    fn words(self) -> &'static str {
+        match self {
+            Rule::Positive => "must be greater than 0",
+            Rule::AtLeastOne => "must be at least 1",
+            Rule::AtLeastZero => "must be at least 0",
+            Rule::DampingRatio => "must be at least 0 and below 1",
+            Rule::PoissonRatio => "must lie in (-1, 0.5)",
+            Rule::OnSection => "must lie in (-1, 1) half-widths, on the section",
+            Rule::Finite => NOT_FINITE,
+        }
+    }
+
     /// `None` when `value` obeys the rule, else the rule in words.
     pub fn check(self, value: f64) -> Option<&'static str> {
         if !value.is_finite() {
-            return Some("must be a finite number");
+            return Some(NOT_FINITE);
         }
-        let (ok, words) = match self {
-            Rule::Positive => (value > 0.0, "must be greater than 0"),
-            Rule::AtLeastOne => (value >= 1.0, "must be at least 1"),
-            Rule::AtLeastZero => (value >= 0.0, "must be at least 0"),
-            Rule::DampingRatio => ((0.0..1.0).contains(&value), "must be at least 0 and below 1"),
-            Rule::PoissonRatio => (value > -1.0 && value < 0.5, "must lie in (-1, 0.5)"),
-            Rule::OnSection => (value.abs() < 1.0, "must lie in (-1, 1) half-widths, on the section"),
-            Rule::Finite => (true, ""),
+        let ok = match self {
+            Rule::Positive => value > 0.0,
+            Rule::AtLeastOne => value >= 1.0,
+            Rule::AtLeastZero => value >= 0.0,
+            Rule::DampingRatio => (0.0..1.0).contains(&value),
+            Rule::PoissonRatio => value > -1.0 && value < 0.5,
+            Rule::OnSection => value.abs() < 1.0,
+            Rule::Finite => true,
         };
-        (!ok).then_some(words)
+        (!ok).then_some(self.words())
+    }
+
+    /// Whether `rule` (a message's rule) is one of the field table's range rules: a problem of
+    /// the value alone, whatever the other fields hold.
+    pub fn is_range_words(rule: &str) -> bool {
+        Rule::ALL.iter().any(|r| rule.starts_with(r.words()))
     }
 }
+
+/// The rule every number obeys.
+const NOT_FINITE: &str = "must be a finite number";
 
 /// What an absent field means.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -162,7 +187,7 @@ pub const FIELDS: &[Field] = &[
     field("section.elastic_axis", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::OnSection),
     field("section.mass_offset", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::Finite),
     field("section.lateral_frequency_hz", "Hz", Q::Frequency, D::Derived("none: heave and pitch only"), Rule::Positive),
-    field("section.lateral_damping_ratio", "-", Q::Ratio, D::Value(0.0), Rule::DampingRatio),
+    field("section.lateral_damping_ratio", "-", Q::DampingRatio, D::Value(0.0), Rule::DampingRatio),
     field("modal.width", "m", Q::Length, D::Required, Rule::Positive),
     field("modal.elastic_axis", "half-widths", Q::HalfWidths, D::Value(0.0), Rule::OnSection),
     field("modal.segments.from", "m", Q::Length, D::Required, Rule::Finite),
@@ -170,7 +195,7 @@ pub const FIELDS: &[Field] = &[
     field("modal.segments.width", "m", Q::Length, D::Required, Rule::Positive),
     field("modal.modes.frequency_hz", "Hz", Q::Frequency, D::Required, Rule::Positive),
     field("modal.modes.generalized_mass", "kg", Q::Mass, D::Required, Rule::Positive),
-    field("modal.modes.damping_ratio", "-", Q::Ratio, D::Derived("the model's damping_ratio"), Rule::DampingRatio),
+    field("modal.modes.damping_ratio", "-", Q::DampingRatio, D::Derived("the model's damping_ratio"), Rule::DampingRatio),
     field("derivatives.quasi_steady.depth_ratio", "-", Q::Ratio, D::Required, Rule::Positive),
     field("derivatives.quasi_steady.drag", "-", Q::Coefficient, D::Required, Rule::Finite),
     field("derivatives.quasi_steady.drag_slope", "1/rad", Q::Coefficient, D::Value(0.0), Rule::Finite),
@@ -251,14 +276,26 @@ pub fn name(f: &Field) -> &'static str {
 }
 
 /// The range rule of a numeric field, by JSON path; `None` when `value` obeys it (or the path is
-/// not a numeric field: lists such as `mesh.knots[2]` are checked where they are read). Used on
-/// raw JSON by [`crate::model::validate::parse`], on typed models by
-/// [`crate::model::validate::check`] and by the structure step on its own inputs.
+/// not a numeric field: lists such as `mesh.knots[2]` are checked where they are read). Applied
+/// to typed values only ([`check`], [`check_at`]), by the check of the type that owns the field,
+/// which [`crate::model::validate::check`] calls once; the walk over the JSON checks the shape.
 pub fn rule(path: &str, value: f64) -> Option<String> {
     if !value.is_finite() {
-        return Some("must be a finite number".into());
+        return Some(NOT_FINITE.into());
     }
     find(path).and_then(|f| f.rule.check(value)).map(str::to_string)
+}
+
+/// The problem of `value` at `path` by the rule of the field `template` (its path in [`FIELDS`],
+/// `towers.area` for `towers[2].area`), if it breaks it: the one way every typed check applies
+/// the field table's ranges.
+pub fn check_at(template: &str, path: impl Into<String>, value: f64) -> Option<crate::error::FieldError> {
+    rule(template, value).map(|r| crate::error::FieldError::new(path, num(value), r))
+}
+
+/// As [`check_at`] for a field at its own path (`wind_speed.step`).
+pub fn check(path: &str, value: f64) -> Option<crate::error::FieldError> {
+    check_at(path, path, value)
 }
 
 /// A number as a message shows it: plain in 1e-4..1e9, else in exponent form (`1e-300`, not
@@ -319,6 +356,22 @@ mod tests {
         let deck: Vec<&str> = children("deck").map(name).collect();
         assert_eq!(deck, ["span", "width", "thickness", "young_modulus", "poisson_ratio", "density", "aero_width"]);
         assert!(children("").any(|f| f.path == "air_density"));
+    }
+
+    /// A damping ratio is one everywhere: every field ruled as a damping ratio (`0 <= zeta < 1`)
+    /// measures a damping ratio (the page then reads `0.5 %` there, as the README promises), and
+    /// every field that measures one is ruled as one. Before issue 21, `section.lateral_damping_ratio`
+    /// and `modal.modes.damping_ratio` were tagged plain ratios and the page refused `0.5 %`.
+    #[test]
+    fn every_damping_ratio_is_a_damping_ratio() {
+        for f in FIELDS {
+            let named = name(f) == "damping_ratio" || name(f).ends_with("_damping_ratio");
+            assert_eq!(named, f.quantity == Quantity::DampingRatio, "{}: quantity {:?}", f.path, f.quantity);
+            assert_eq!(f.quantity == Quantity::DampingRatio, f.rule == Rule::DampingRatio, "{}: rule {:?}", f.path, f.rule);
+        }
+        for path in ["section.lateral_damping_ratio", "modal.modes.damping_ratio", "section.heave_damping_ratio", "damping_ratio"] {
+            assert_eq!(find(path).map(|f| f.quantity), Some(Quantity::DampingRatio), "{path}");
+        }
     }
 
     #[test]
