@@ -130,11 +130,11 @@ fn shifting_there_and_back_is_the_identity_and_a_zero_offset_changes_no_bit() {
         out.p[2] = p[2] + s * p[5];
         out
     };
-    let reference = Reference { offset: a, mid_width: None, height: 0.0 };
+    let reference = Reference { width: 40.0, offset: a, mid_width: None, height: 0.0 };
     assert_eq!(bits(&shift_axis(&d, reference.offset_from(None, 40.0)).unwrap()), bits(&old));
     // A table axis given at the default place (mid-width, the axis' height) changes nothing either.
     assert_eq!(reference.offset_from(Some([20.0, 0.0]), 40.0), reference.offset_from(None, 40.0));
-    let deck = Reference { offset: a, mid_width: Some(12.5), height: -1.75 };
+    let deck = Reference { width: 25.0, offset: a, mid_width: Some(12.5), height: -1.75 };
     assert_eq!(deck.offset_from(Some([12.5, -1.75]), 25.0), deck.offset_from(None, 25.0));
 }
 
@@ -168,7 +168,7 @@ fn flat_plate_moved_to_the_quarter_chord_has_only_its_added_mass_moment() {
     v["section"]["elastic_axis"] = json!(-0.5);
     v["section"]["mass_offset"] = json!(0.5);
     let (model, _) = analysis::parse(&v).unwrap();
-    let forces = analysis::Forces::new(&model, Reference { offset: -0.5, mid_width: None, height: 0.0 }).unwrap();
+    let forces = analysis::Forces::new(&model, Reference { width: 40.0, offset: -0.5, mid_width: None, height: 0.0 }).unwrap();
     let kk = 2.0 * PI / ur[20]; // a row: the table is exact there
     let d = forces.derivatives(width, 50.0, kk).unwrap();
     let want = [0.0, -PI / (4.0 * kk), 3.0 * PI / 64.0, -PI / 8.0];
@@ -242,13 +242,72 @@ fn a_non_finite_axis_offset_is_an_error_naming_it() {
     assert!(message.contains("e_x/B = NaN") && message.contains("not finite"), "{message}");
     // Through the analysis: a reduced frequency that is not a number names the wind speed.
     let (model, _) = analysis::parse(&examples::example("plate-section").unwrap()).unwrap();
-    let forces = analysis::Forces::new(&model, Reference { offset: 0.0, mid_width: None, height: 0.0 }).unwrap();
+    let forces = analysis::Forces::new(&model, Reference { width: 40.0, offset: 0.0, mid_width: None, height: 0.0 }).unwrap();
     let message = forces.matrices(40.0, 37.5, f64::NAN).unwrap_err().to_string();
     assert!(message.contains("U = 37.5 m/s") && message.contains("K = B omega / U is NaN"), "{message}");
-    let reference = Reference { offset: f64::NAN, mid_width: None, height: 0.0 };
+    let reference = Reference { width: 40.0, offset: f64::NAN, mid_width: None, height: 0.0 };
     let forces = analysis::Forces::new(&model, reference).unwrap();
     let message = forces.derivatives(40.0, 12.0, 0.5).unwrap_err().to_string();
     assert!(message.contains("U = 12 m/s") && message.contains("e_x/B = NaN"), "{message}");
+}
+
+/// Review item 2 of issue 21: a table's `axis` is where the moment was measured on the model, so
+/// each coordinate lies within one width B of the section (mid-width, the model's axis height);
+/// farther is a unit slip, refused at its path. Before, `[20000, 0]` (mm for m) ran to
+/// "U_F = null" with only a warning about a non-oscillatory mode, and `[20, 1e200]` failed every
+/// point with "non-finite numbers in the matrices", the axis never named.
+#[test]
+fn a_table_axis_off_the_section_is_refused_naming_its_units() {
+    let ur: Vec<f64> = (0..40).map(|i| 0.5 * 400f64.powf(i as f64 / 39.0)).collect();
+    let table = serde_json::to_value(tabulate_flat_plate(Exact, &ur).unwrap()).unwrap();
+    let run = |axis: serde_json::Value| {
+        let mut t = table.clone();
+        t["axis"] = axis;
+        let mut v = examples::example("plate-section").unwrap();
+        v["derivatives"] = json!({ "table": t });
+        let (model, _) = analysis::parse(&v).unwrap();
+        analysis::run(&model, &mut |_| true).map(|r| serde_json::to_value(r).unwrap())
+    };
+    let width = examples::example("plate-section").unwrap()["section"]["width"].as_f64().unwrap();
+    assert_eq!(width, 40.0, "the messages below are written for the 40 m plate");
+    let problems = |axis: serde_json::Value| match run(axis.clone()) {
+        Err(Error::Invalid(list)) => list.into_iter().map(|f| f.to_string()).collect::<Vec<_>>(),
+        other => panic!("axis {axis}: {other:?}"),
+    };
+    assert_eq!(
+        problems(json!([20000.0, 0.0])),
+        ["derivatives.table.axis[0] = 20000: must lie within one width (B = 40 m) of mid-width x = 20 m: on the section (check units: m)"]
+    );
+    assert_eq!(
+        problems(json!([20.0, 1e200])),
+        ["derivatives.table.axis[1] = 1e200: must lie within one width (B = 40 m) of the height of the model's axis z = 0 m: on the section (check units: m)"]
+    );
+    assert_eq!(problems(json!([-20.5, -40.5])).len(), 2);
+    // One width away on both sides is still on the model (a wind-tunnel axis at an edge or a
+    // tall girder's bottom flange): accepted, and a flutter speed comes out.
+    for axis in [json!([60.0, -40.0]), json!([-20.0, 40.0])] {
+        let r = run(axis.clone()).unwrap_or_else(|e| panic!("axis {axis}: {e}"));
+        assert!(r["flutter"].is_object(), "axis {axis}");
+    }
+}
+
+/// Review item 2: derivatives that overflow when moved (finite table values near f64::MAX, a
+/// finite offset) are an error carrying the offset, not infinities passed on to the matrices.
+#[test]
+fn derivatives_that_overflow_when_moved_are_an_error() {
+    let mut d = general();
+    d.h[0] = f64::MAX;
+    // A1' = A1 + s_x H1 = 2 f64::MAX: overflow.
+    match shift_axis(&d, [2.0, 0.0]) {
+        Err(AeroError::AxisOffset(o)) => assert_eq!(o, [2.0, 0.0]),
+        other => panic!("{other:?}"),
+    }
+    d = general();
+    d.p[0] = f64::MAX;
+    // A5' = A5 - s_z P1: overflow from the vertical shift alone.
+    assert_eq!(shift_axis(&d, [0.0, -2.0]).unwrap_err(), AeroError::AxisOffset([0.0, -2.0]));
+    // The same derivatives with no offset are returned as they are.
+    assert_eq!(shift_axis(&d, [0.0, 0.0]).unwrap(), d);
 }
 
 /// Two runs of the same deck in other coordinates: the critical speed is refined to

@@ -63,14 +63,15 @@ fn quasi_steady_forces_follow_the_relative_wind() {
 #[test]
 fn a_reduced_frequency_that_is_not_a_number_is_an_error() {
     // Before issue 21, K = NaN gave all-zero derivatives; now an error carrying the value, and
-    // the model's source says so through derivatives_at.
+    // the model's source says so when evaluated.
     let c = flat_plate_coefficients();
     match quasi_steady(&c, f64::NAN) {
         Err(stripflutter::aero::AeroError::ReducedFrequency(k)) => assert!(k.is_nan()),
         other => panic!("derivatives at K = NaN: {other:?}"),
     }
     let src = stripflutter::model::Derivatives::QuasiSteady(c);
-    let message = stripflutter::aero::derivatives_at(&src, f64::NAN).unwrap_err().to_string();
+    let source = stripflutter::aero::Source::new(&src).unwrap();
+    let message = stripflutter::Error::from(source.at(f64::NAN).unwrap_err()).to_string();
     assert!(message.contains("K = B omega / U is NaN"), "{message}");
     // K = 0 is not an error: the forces are their K -> 0 limits (K raised to 1e-100).
     assert!(quasi_steady(&c, 0.0).is_ok());

@@ -3,8 +3,8 @@
 
 use std::f64::consts::PI;
 use stripflutter::aero::{
-    derivatives_at, flat_plate, tabulate_flat_plate, AeroError, DerivativeTable, Extrapolation, FlutterDerivatives,
-    Interpolation,
+    flat_plate, tabulate_flat_plate, AeroError, DerivativeTable, Extrapolation, FlutterDerivatives,
+    Interpolation, Source,
     TableConvention::{HeaveDown, ThisTool},
 };
 use stripflutter::model::{Derivatives, TheodorsenKind::Exact};
@@ -135,7 +135,7 @@ fn json_forms_parse_and_validate() {
     // a warning): checking it, once, gives the same problems as an error.
     assert_eq!(field_paths(t.checked().unwrap_err()), paths);
     let src = Derivatives::Table(t);
-    assert_eq!(field_paths(derivatives_at(&src, 1.0).unwrap_err()), paths);
+    assert_eq!(field_paths(Source::new(&src).unwrap_err()), paths);
 }
 
 #[test]
@@ -260,10 +260,11 @@ fn outside_the_table_the_reduced_coefficients_are_held_with_a_warning() {
     let src = Derivatives::Table(t);
     // K = 0 is U/(f B) = inf: the last row, with a warning; NaN is an error naming it (zeros with
     // a warning before issue 21).
-    let (d, w) = derivatives_at(&src, 0.0).unwrap();
+    let source = Source::new(&src).unwrap();
+    let (d, w) = source.at(0.0).unwrap();
     assert_eq!(d.h[0], -3.0);
     assert!(w.is_some());
-    let message = derivatives_at(&src, f64::NAN).unwrap_err().to_string();
+    let message = Error::from(source.at(f64::NAN).unwrap_err()).to_string();
     assert!(message.contains("reduced frequency K = B omega / U is NaN"), "{message}");
     let checked = match &src {
         Derivatives::Table(t) => t.checked().unwrap(),
@@ -271,7 +272,7 @@ fn outside_the_table_the_reduced_coefficients_are_held_with_a_warning() {
     };
     assert!(matches!(checked.at(f64::NAN), Err(AeroError::ReducedVelocity(v)) if v.is_nan()));
     // U/(f B) = 2 pi / K: K = pi is the row at 2.
-    let (d, w) = derivatives_at(&src, PI).unwrap();
+    let (d, w) = source.at(PI).unwrap();
     assert!((d.h[0] + 1.0).abs() < EXACT_TOL && w.is_none());
 }
 
@@ -311,7 +312,7 @@ const NOTES_DIGITS: f64 = 5e-5;
 fn theodorsen_source_gives_the_notes_flat_plate() {
     for (k, f, g) in [(0.05, 0.90901, -0.13064), (0.1, 0.83192, -0.17230), (0.2, 0.72758, -0.18862), (0.5, 0.59794, -0.15071), (1.0, 0.53943, -0.10027)] {
         let kk = 2.0 * k;
-        let (d, w) = derivatives_at(&Derivatives::Theodorsen(Exact), kk).unwrap();
+        let (d, w) = Source::Theodorsen(Exact).at(kk).unwrap();
         assert!(w.is_none());
         // (value, size of its largest term)
         let want = [
@@ -342,7 +343,7 @@ fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
         |d: &FlutterDerivatives| [d.h[0], d.h[1], d.h[2], d.h[3], d.a[0], d.a[1], d.a[2], d.a[3]];
     // At the rows (through K = 2 pi / (U/fB) and back): exact up to rounding of that round trip.
     for &u in &ur {
-        let (d, w) = derivatives_at(&src, 2.0 * PI / u).unwrap();
+        let (d, w) = Source::new(&src).unwrap().at(2.0 * PI / u).unwrap();
         assert!(w.is_none());
         let (got, want) = (flat(&d), flat(&flat_plate(Exact, 2.0 * PI / u).unwrap()));
         for (g, e) in got.iter().zip(want) {
@@ -361,7 +362,7 @@ fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
     }
     let mut worst = [0.0f64; 8];
     for (u, e) in grid.iter().zip(&exact) {
-        let got = flat(&derivatives_at(&src, 2.0 * PI / u).unwrap().0);
+        let got = flat(&Source::new(&src).unwrap().at(2.0 * PI / u).unwrap().0);
         for j in 0..8 {
             worst[j] = worst[j].max((got[j] - e[j]).abs() / scale[j]);
         }

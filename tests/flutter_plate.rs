@@ -113,7 +113,7 @@ fn table2_full_mode_agrees_with_multi_mode() {
 const DENSE_DIVERGENCE: f64 = 1e-8;
 
 fn dense_divergence(deck: &DeckModel, kinematics: &SectionKinematics, model: &stripflutter::model::Model) -> f64 {
-    let (a1, _) = analysis::Forces::new(model, stripflutter::aero::Reference { offset: 0.0, mid_width: None, height: 0.0 }).unwrap().matrices(40.0, 1.0, 1e-6).unwrap();
+    let (a1, _) = analysis::Forces::new(model, stripflutter::aero::Reference { width: 40.0, offset: 0.0, mid_width: None, height: 0.0 }).unwrap().matrices(40.0, 1.0, 1e-6).unwrap();
     let k1 = SectionLoad::new(deck, kinematics, AeroLoad::Consistent).matrix(&a1);
     let a = deck.stiffness_dense().lu().solve(&k1).unwrap();
     a.complex_eigenvalues()

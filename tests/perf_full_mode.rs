@@ -89,7 +89,7 @@ impl DenseFull<'_> {
     fn aero(&self, wind_speed: f64, k: f64) -> (Matrix3<f64>, Matrix3<f64>) {
         let half = self.deck.deck.width / 2.0;
         let axis = (self.kinematics.axis - half) / half;
-        let d = aero::shift_axis(&aero::derivatives_at(&self.model.derivatives, k).unwrap().0, [0.5 * axis, 0.0]).unwrap();
+        let d = aero::shift_axis(&aero::Source::new(&self.model.derivatives).unwrap().at(k).unwrap().0, [0.5 * axis, 0.0]).unwrap();
         aero::line_matrices(&d, self.model.air_density, wind_speed, self.deck.deck.width, k)
     }
 }

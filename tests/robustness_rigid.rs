@@ -170,7 +170,7 @@ fn full_mode_divergence_leaves_rigid_motions_out() {
     let run = divergence(free.clone());
     let m = model(free, "full_mode", None);
     let deck = DeckModel::build(m.deck.as_ref().unwrap(), &m.mesh, &m.supports).unwrap();
-    let (a1, _) = analysis::Forces::new(&m, stripflutter::aero::Reference { offset: 0.0, mid_width: None, height: 0.0 }).unwrap().matrices(40.0, 1.0, 1e-6).unwrap();
+    let (a1, _) = analysis::Forces::new(&m, stripflutter::aero::Reference { width: 40.0, offset: 0.0, mid_width: None, height: 0.0 }).unwrap().matrices(40.0, 1.0, 1e-6).unwrap();
     let k1 = SectionLoad::new(&deck, &SectionKinematics::flat(&deck.nodal_lines, 20.0), m.aero_load).matrix(&a1);
     let r = deck.rigid_body_modes().unwrap();
     let mr = deck.mass_dense() * &r;

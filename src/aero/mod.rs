@@ -9,7 +9,7 @@
 //! M = 1/2 rho U^2 B^2 [K A1 h'/U + K A2 B a'/U + K^2 A3 a + K^2 A4 h/B + K A5 p'/U + K^2 A6 p/B]
 //! ```
 //!
-//! Sources of the derivatives ([`derivatives_at`]):
+//! Sources of the derivatives ([`Source`]):
 //!
 //! * Theodorsen's thin flat plate ([`flat_plate`]), with the exact circulation function
 //!   `C(k) = H1(2)(k) / (H1(2)(k) + i H0(2)(k))`, `k = K/2`, or R. T. Jones' approximation
@@ -45,8 +45,8 @@ pub use theodorsen::theodorsen;
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
-use crate::fields::Choice;
+use crate::error::{Error, FieldError, Result};
+use crate::fields::{num, Choice};
 
 /// Flutter derivatives at one reduced frequency, in this tool's convention (h up, p downwind,
 /// alpha nose-up, full width B). Index 0 holds H1 (A1, P1), index 5 holds H6 (A6, P6).
@@ -103,7 +103,8 @@ pub enum AeroError {
     /// Theodorsen's function has no value at this half-chord reduced frequency `k = K/2` [-]
     /// (not a number, or its Bessel functions do not exist there).
     Theodorsen(f64),
-    /// The offset `[e_x / B, e_z / B]` [-] from the derivatives' axis to the model's is not finite.
+    /// The offset `[e_x / B, e_z / B]` [-] from the derivatives' axis to the model's is not
+    /// finite, or the derivatives moved by it are not.
     AxisOffset([f64; 2]),
 }
 
@@ -121,8 +122,8 @@ impl std::fmt::Display for AeroError {
             }
             AeroError::AxisOffset([x, z]) => write!(
                 f,
-                "the offset from the derivatives' axis to the model's axis is not finite \
-                 (e_x/B = {x}, e_z/B = {z}): the derivatives cannot be moved there"
+                "the derivatives cannot be moved from their axis to the model's axis by the offset \
+                 e_x/B = {x}, e_z/B = {z}: the offset or the moved derivatives are not finite"
             ),
         }
     }
@@ -178,7 +179,8 @@ impl From<AeroError> for Error {
 /// vertical one, each in closed form; a zero component leaves the derivatives bit for bit as they
 /// are. The horizontal shift with `s_x = a/2` is Theodorsen's pitch axis `a` half-widths behind
 /// mid-width (checked against Scanlan's general-axis flat plate in `tests/aero_flat_plate.rs`; the
-/// whole map against `T^T K T` in `tests/aero_axis.rs`). A non-finite offset is an error.
+/// whole map against `T^T K T` in `tests/aero_axis.rs`). A non-finite offset, or derivatives
+/// that overflow when moved by it, is an error.
 pub fn shift_axis(d: &FlutterDerivatives, offset: [f64; 2]) -> std::result::Result<FlutterDerivatives, AeroError> {
     let [sx, sz] = offset;
     if !sx.is_finite() || !sz.is_finite() {
@@ -214,15 +216,23 @@ pub fn shift_axis(d: &FlutterDerivatives, offset: [f64; 2]) -> std::result::Resu
         out.p[1] = p[1] - s * p[0];
         out.p[2] = p[2] - s * p[3];
     }
-    Ok(out)
+    if out.h.iter().chain(&out.a).chain(&out.p).all(|x| x.is_finite()) {
+        Ok(out)
+    } else {
+        Err(AeroError::AxisOffset(offset))
+    }
 }
 
 /// The model's reference axis, where the analysis measures heave and takes moments: `offset`
 /// half-widths behind mid-width (Theodorsen's `a`), mid-width at `mid_width` and the axis at
-/// height `height` in the section's coordinates. Derivatives given about mid-width at the height
-/// of this axis (every source but a table with an `axis`) are moved to it by `[a/2, 0]`.
+/// height `height` in the section's coordinates, on a section of width `width`. Derivatives given
+/// about mid-width at the height of this axis (every source but a table with an `axis`) are moved
+/// to it by `[a/2, 0]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Reference {
+    /// Width B [m] of the section (the width `K = B omega / U` is taken with), against which a
+    /// table's `axis` is checked ([`Reference::check_axis`]).
+    pub width: f64,
     /// Axis behind mid-width a [half-widths]
     pub offset: f64,
     /// Mid-width x_c [m] in the section's coordinates (`None`: `B/2`, for section and modal
@@ -243,6 +253,25 @@ impl Reference {
         let Some([xt, zt]) = axis else { return [across, 0.0] };
         let mid = self.mid_width.unwrap_or(0.5 * width);
         [across - (xt - mid) / width, -(zt - self.height) / width]
+    }
+
+    /// The problems of a table's `axis` `[x_t, z_t]` [m] (finite, by the field table) for this
+    /// reference: each coordinate must lie within one width `B` of the section, `|x_t - x_c| <= B`
+    /// and `|z_t - z_r| <= B` (`x_c` mid-width, `z_r` this axis' height). A moment is measured on
+    /// the model, so an axis farther away is a unit slip (millimetres for metres), and farther
+    /// still its offset overflows the derivatives moved by it ([`shift_axis`]).
+    pub fn check_axis(&self, axis: [f64; 2]) -> Vec<FieldError> {
+        let b = self.width;
+        let mid = self.mid_width.unwrap_or(0.5 * b);
+        let (x, z) = (num(mid), num(self.height));
+        let width = num(b);
+        [(axis[0], mid, format!("must lie within one width (B = {width} m) of mid-width x = {x} m: on the section (check units: m)")),
+         (axis[1], self.height, format!("must lie within one width (B = {width} m) of the height of the model's axis z = {z} m: on the section (check units: m)"))]
+        .into_iter()
+        .enumerate()
+        .filter(|(_, (v, centre, _))| !((v - centre).abs() <= b))
+        .map(|(i, (v, _, rule))| FieldError::new(format!("{TABLE_PATH}.axis[{i}]"), num(v), rule))
+        .collect()
     }
 }
 
@@ -340,10 +369,4 @@ impl<'a> Source<'a> {
         let (d, _) = self.at(reduced_frequency)?;
         shift_axis(&d, reference.offset_from(self.axis(), width))
     }
-}
-
-/// [`Source::at`] of the model's source, checked for this one evaluation (a table's problems are
-/// [`Error::Invalid`]); for many evaluations build the [`Source`] once.
-pub fn derivatives_at(src: &Derivatives, reduced_frequency: f64) -> Result<(FlutterDerivatives, Option<String>)> {
-    Ok(Source::new(src)?.at(reduced_frequency)?)
 }

@@ -34,6 +34,9 @@ use crate::fields::Choice;
 /// JSON path of a table inside the model (`derivatives: {"table": {...}}`), used in field errors.
 pub const TABLE_PATH: &str = "derivatives.table";
 
+/// The field table's path of a table's `axis` ([`crate::fields::FIELDS`]).
+const AXIS_FIELD: &str = "derivatives.table.axis";
+
 /// The derivative names a table may hold, in [`FlutterDerivatives`] order.
 pub const DERIVATIVE_NAMES: [&str; 18] = [
     "H1", "H2", "H3", "H4", "H5", "H6", "A1", "A2", "A3", "A4", "A5", "A6", "P1", "P2", "P3", "P4",
@@ -495,11 +498,9 @@ impl DerivativeTable {
                     "must be [x, z]: where across the section and at what height the moment was measured [m]",
                 ));
             }
-            for (i, &v) in axis.iter().enumerate() {
-                if !v.is_finite() {
-                    errors.push(FieldError::new(format!("{TABLE_PATH}.axis[{i}]"), v, "must be a finite number"));
-                }
-            }
+            // The field table's rule for `derivatives.table.axis` (where it lies against the
+            // section is the model's reference's check, [`super::Reference::check_axis`]).
+            errors.extend(axis.iter().enumerate().filter_map(|(i, &v)| crate::fields::check_at(AXIS_FIELD, format!("{AXIS_FIELD}[{i}]"), v)));
         }
         errors
     }

@@ -302,10 +302,15 @@ pub struct Forces<'a> {
 }
 
 impl<'a> Forces<'a> {
-    /// The forces of `model` about the axis `reference`; an invalid table is
-    /// [`Error::Invalid`] with its problems.
+    /// The forces of `model` about the axis `reference`; an invalid table, or a table's `axis`
+    /// off the section ([`aero::Reference::check_axis`]), is [`Error::Invalid`] with its problems.
     pub fn new(model: &'a Model, reference: aero::Reference) -> Result<Forces<'a>> {
-        Ok(Forces { source: aero::Source::new(&model.derivatives)?, air_density: model.air_density, reference })
+        let source = aero::Source::new(&model.derivatives)?;
+        let problems = source.axis().map(|axis| reference.check_axis(axis)).unwrap_or_default();
+        if !problems.is_empty() {
+            return Err(Error::Invalid(problems));
+        }
+        Ok(Forces { source, air_density: model.air_density, reference })
     }
 
     /// The derivatives at reduced frequency `K` about the model's axis, for width `B` [m]
@@ -326,7 +331,7 @@ impl<'a> Forces<'a> {
 /// The reference axis of a deck: its section kinematics' axis, `a` half-widths behind the
 /// centroid of the width (mid-width) at the axis' height ([`SectionKinematics`]).
 pub fn deck_reference(kinematics: &SectionKinematics, width: f64) -> aero::Reference {
-    aero::Reference { offset: kinematics.axis_offset(width), mid_width: Some(kinematics.centroid), height: kinematics.height }
+    aero::Reference { width, offset: kinematics.axis_offset(width), mid_width: Some(kinematics.centroid), height: kinematics.height }
 }
 
 /// `x` to 5 significant digits, without trailing zeros (`20`, `62.832`, `100000`).

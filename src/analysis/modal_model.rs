@@ -170,7 +170,7 @@ pub(super) fn modal_system<'a>(model: &'a Model, m: &ModalModel, used: &[usize])
         .zip(&omega)
         .map(|(&k, w)| 2.0 * m.modes[k - 1].damping_ratio.unwrap_or(model.damping_ratio) * w)
         .collect();
-    let forces = Forces::new(model, aero::Reference { offset: m.elastic_axis, mid_width: None, height: 0.0 })?;
+    let forces = Forces::new(model, aero::Reference { width: m.width, offset: m.elastic_axis, mid_width: None, height: 0.0 })?;
     Ok(ModalSystem { forces, width: m.width, omega, damping, groups })
 }
 

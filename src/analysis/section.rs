@@ -96,7 +96,7 @@ impl Aeroelastic for SectionSystem<'_> {
 /// The reference axis of a section: its elastic axis, `section.elastic_axis` half-widths behind
 /// mid-width, at height 0.
 pub(super) fn section_reference(section: &Section) -> aero::Reference {
-    aero::Reference { offset: section.elastic_axis, mid_width: None, height: 0.0 }
+    aero::Reference { width: section.width, offset: section.elastic_axis, mid_width: None, height: 0.0 }
 }
 
 /// A section run: its two or three coupled modes, the sweep, divergence, the flutter mode and the estimates.

@@ -231,7 +231,7 @@ fn modal_working(model: &Model, m: &crate::model::ModalModel, result: &RunResult
         })
         .collect();
     let flutter = flutter_common(model, result)?.map(|(u, _, k, mut w)| -> Result<FlutterWorking> {
-        let reference = aero::Reference { offset: m.elastic_axis, mid_width: None, height: 0.0 };
+        let reference = aero::Reference { width: m.width, offset: m.elastic_axis, mid_width: None, height: 0.0 };
         w.derivatives_at_axis = Some(named(&analysis::Forces::new(model, reference)?.derivatives(m.width, u, k)?));
         let (_, [ks, cs, ka, ca]) = analysis::modal_model_matrices(model, m, u, k)?;
         w.aero_stiffness = rows(&ka);
