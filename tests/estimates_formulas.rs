@@ -207,3 +207,47 @@ fn the_run_result_carries_all_three_and_what_each_assumes() {
     assert_eq!(e["basis"]["van_der_put"]["verified"], false);
     assert_eq!((e["basis"]["selberg"]["verified"].as_bool(), e["basis"]["rocard"]["verified"].as_bool()), (Some(true), Some(true)));
 }
+
+/// Review item 8 of issue 21: an estimate that is `null` says why in the result
+/// (`estimates.reasons.<name>`), and one that is a number has no reason (before, a null estimate
+/// carried nothing: `.ok()` dropped the formula's problem). A section whose heave frequency is not
+/// below its torsion frequency: every formula needs `f_h < f_t`.
+#[test]
+fn a_null_estimate_says_why() {
+    use stripflutter::analysis;
+    let run = |v: &serde_json::Value| {
+        let (model, _) = analysis::parse(v).unwrap();
+        serde_json::to_value(&analysis::run(&model, &mut |_| true).unwrap().estimates).unwrap()
+    };
+    let mut v = stripflutter::model::examples::example("plate-section").unwrap();
+    let ft = v["section"]["torsion_frequency_hz"].as_f64().unwrap();
+    v["section"]["heave_frequency_hz"] = serde_json::json!(1.5 * ft);
+    let e = run(&v);
+    for key in ["selberg", "rocard", "van_der_put"] {
+        assert!(e[key].is_null(), "{key}: {e}");
+        let reason = e["reasons"][key].as_str().unwrap_or_else(|| panic!("{key} has no reason: {e}"));
+        assert!(reason.contains("heave_frequency_hz") && reason.contains("must be below the torsion frequency"), "{key}: {reason}");
+    }
+    // Computed estimates carry no reasons at all (the result's shape unchanged for them).
+    let e = run(&stripflutter::model::examples::example("plate-section").unwrap());
+    assert!(e.get("reasons").is_none(), "{e}");
+    assert!(e["selberg"].is_number());
+}
+
+/// Review item 8: a modal model with no torsion mode has no estimates, each with the reason.
+#[test]
+fn no_torsion_mode_no_estimates_and_the_reason() {
+    use stripflutter::analysis;
+    let mut v = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    v["modal"]["modes"].as_array_mut().unwrap().truncate(1); // V1 only
+    let (model, _) = analysis::parse(&v).unwrap();
+    let e = serde_json::to_value(&analysis::run(&model, &mut |_| true).unwrap().estimates).unwrap();
+    for key in ["selberg", "rocard", "van_der_put"] {
+        assert!(e[key].is_null(), "{key}: {e}");
+        assert_eq!(
+            e["reasons"][key],
+            "not computed: no torsion mode among the 1 modes computed: the estimates need the first heave and torsion frequencies",
+            "{key}"
+        );
+    }
+}

@@ -127,32 +127,51 @@ impl SectionProperties {
     }
 }
 
+/// What Selberg's and Rocard's formulas share (module docs), from checked properties.
+struct Coupling {
+    /// Deck width B [m]
+    width: f64,
+    /// Torsion frequency omega_t = 2 pi f_t [rad/s]
+    omega_t: f64,
+    /// Frequency separation 1 - (f_h/f_t)^2 [-]
+    separation: f64,
+    /// nu = 8 r^2 / B^2 [-]
+    nu: f64,
+    /// mu = pi rho B^2 / (2 m) [-]
+    mu: f64,
+}
+
+impl Coupling {
+    /// The shared quantities of `p`; `Error::Invalid` for non-positive or non-finite inputs or
+    /// `f_h >= f_t`.
+    fn of(p: &SectionProperties) -> Result<Coupling> {
+        use std::f64::consts::PI;
+        p.checked()?;
+        let width = p.width;
+        let r = p.radius_of_gyration();
+        let gamma = p.heave_frequency_hz / p.torsion_frequency_hz;
+        Ok(Coupling {
+            width,
+            omega_t: 2.0 * PI * p.torsion_frequency_hz,
+            separation: 1.0 - gamma * gamma,
+            nu: 8.0 * r * r / (width * width),
+            mu: PI * p.air_density * width * width / (2.0 * p.mass),
+        })
+    }
+}
+
 /// Selberg's flutter speed U_f [m/s] (module docs); `Error::Invalid` for non-positive or
 /// non-finite inputs or `f_h >= f_t`. Never NaN.
 pub fn selberg(p: &SectionProperties) -> Result<f64> {
-    use std::f64::consts::PI;
-    p.checked()?;
-    let b_full = p.width;
-    let r = p.radius_of_gyration();
-    let nu = 8.0 * r * r / (b_full * b_full);
-    let mu = PI * p.air_density * b_full * b_full / (2.0 * p.mass);
-    let gamma = p.heave_frequency_hz / p.torsion_frequency_hz;
-    let omega_t = 2.0 * PI * p.torsion_frequency_hz;
-    Ok(0.44 * b_full * omega_t * ((1.0 - gamma * gamma) * nu.sqrt() / mu).sqrt())
+    let Coupling { width, omega_t, separation, nu, mu } = Coupling::of(p)?;
+    Ok(0.44 * width * omega_t * (separation * nu.sqrt() / mu).sqrt())
 }
 
 /// Rocard's flutter speed U_f [m/s] (module docs); `Error::Invalid` for non-positive or
 /// non-finite inputs or `f_h >= f_t`. Never NaN.
 pub fn rocard(p: &SectionProperties) -> Result<f64> {
-    use std::f64::consts::PI;
-    p.checked()?;
-    let b_full = p.width;
-    let r = p.radius_of_gyration();
-    let nu = 8.0 * r * r / (b_full * b_full);
-    let mu = PI * p.air_density * b_full * b_full / (2.0 * p.mass);
-    let gamma = p.heave_frequency_hz / p.torsion_frequency_hz;
-    let omega_t = 2.0 * PI * p.torsion_frequency_hz;
-    Ok(0.443 * b_full * omega_t * ((1.0 - gamma * gamma) / mu * 2.0 * nu / (1.0 + nu)).sqrt())
+    let Coupling { width, omega_t, separation, nu, mu } = Coupling::of(p)?;
+    Ok(0.443 * width * omega_t * (separation / mu * 2.0 * nu / (1.0 + nu)).sqrt())
 }
 
 /// van der Put's flutter speed U_f [m/s] (module docs); `Error::Invalid` for non-positive or

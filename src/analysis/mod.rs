@@ -170,6 +170,31 @@ pub struct EstimatesResult {
     pub van_der_put: Option<f64>,
     /// What each formula assumes, its source and how far it was checked.
     pub basis: EstimateBases,
+    /// Why an estimate is `null`, for each one that is (absent when all three are numbers).
+    #[serde(skip_serializing_if = "EstimateReasons::is_empty")]
+    pub reasons: EstimateReasons,
+}
+
+/// Why each closed-form estimate that is `null` could not be computed (e.g. `f_h >= f_t`, no
+/// torsion mode among the modes computed); an estimate that is a number has no reason.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct EstimateReasons {
+    /// Why Selberg's is `null`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub selberg: Option<String>,
+    /// Why Rocard's is `null`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rocard: Option<String>,
+    /// Why van der Put's is `null`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub van_der_put: Option<String>,
+}
+
+impl EstimateReasons {
+    /// No estimate is `null`.
+    pub fn is_empty(&self) -> bool {
+        *self == EstimateReasons::default()
+    }
 }
 
 /// The [`crate::aero::estimates::Basis`] of each estimate.
@@ -184,9 +209,16 @@ pub struct EstimateBases {
 }
 
 impl EstimatesResult {
-    /// No estimate (no first heave or torsion mode to take them from).
-    pub fn none() -> EstimatesResult {
-        EstimatesResult { selberg: None, rocard: None, van_der_put: None, basis: EstimateBases::of_formulas() }
+    /// No estimate, for `reason` (e.g. no first heave or torsion mode to take them from).
+    pub fn none(reason: &str) -> EstimatesResult {
+        let reason = || Some(format!("not computed: {reason}"));
+        EstimatesResult {
+            selberg: None,
+            rocard: None,
+            van_der_put: None,
+            basis: EstimateBases::of_formulas(),
+            reasons: EstimateReasons { selberg: reason(), rocard: reason(), van_der_put: reason() },
+        }
     }
 }
 
@@ -736,10 +768,10 @@ fn deck_flutter_mode(deck: &DeckModel, load: &SectionLoad, physical: &DVector<Co
 /// and polar inertia per unit length: a flat plate's m = rho t B and I = rho t B^3 / 12 (about
 /// mid-width), a cross-section's from its strips and line masses (about its mass centre).
 fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> EstimatesResult {
-    let (Some(deck), Some(h), Some(t)) =
-        (&model.deck, first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion))
-    else {
-        return EstimatesResult::none();
+    let Some(deck) = &model.deck else { return EstimatesResult::none("the model has no deck") };
+    let (Some(h), Some(t)) = (first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion)) else {
+        let (h, t) = (first_of(modes, ModeKind::Heave).is_some(), first_of(modes, ModeKind::Torsion).is_some());
+        return EstimatesResult::none(&missing_modes(h, t, modes.len()));
     };
     let (mass, mass_moment) = if deck.cross_section.is_none() {
         let mass = deck.density * deck.thickness * deck.width;
@@ -758,14 +790,33 @@ fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> Estimates
     })
 }
 
-/// The three estimates; `null` where a formula does not apply (e.g. f_h >= f_t).
+/// The three estimates; `null` where a formula does not apply (e.g. f_h >= f_t), with the
+/// formula's problems as its reason.
 fn estimates(p: &crate::aero::estimates::SectionProperties) -> EstimatesResult {
+    use crate::aero::estimates::{rocard, selberg, van_der_put};
+    let split = |r: Result<f64>| match r {
+        Ok(u) => (Some(u), None),
+        Err(e) => (None, Some(format!("not computed: {}", e.to_string().replace('\n', "; ")))),
+    };
+    let ((s, sr), (r, rr), (v, vr)) = (split(selberg(p)), split(rocard(p)), split(van_der_put(p)));
     EstimatesResult {
-        selberg: crate::aero::estimates::selberg(p).ok(),
-        rocard: crate::aero::estimates::rocard(p).ok(),
-        van_der_put: crate::aero::estimates::van_der_put(p).ok(),
+        selberg: s,
+        rocard: r,
+        van_der_put: v,
         basis: EstimateBases::of_formulas(),
+        reasons: EstimateReasons { selberg: sr, rocard: rr, van_der_put: vr },
     }
+}
+
+/// Why there are no estimates when the first heave mode `heave` or torsion mode `torsion` is not
+/// among the `count` modes computed.
+fn missing_modes(heave: bool, torsion: bool, count: usize) -> String {
+    let missing = match (heave, torsion) {
+        (false, false) => "no heave and no torsion mode",
+        (false, true) => "no heave mode",
+        _ => "no torsion mode",
+    };
+    format!("{missing} among the {count} modes computed: the estimates need the first heave and torsion frequencies")
 }
 
 fn flutter_result(sweep: &flutter::Sweep, divergence: Option<f64>, mode: Option<FlutterMode>, width: f64) -> FlutterResult {

@@ -180,7 +180,7 @@ fn modal_estimates(model: &Model, m: &ModalModel, modes: &[Mode]) -> EstimatesRe
     let weights = integration_weights(&m.positions, m.integration, |_| true);
     let first = |kind| modes.iter().find(|x| x.kind == kind);
     let (Some(h), Some(t)) = (first(ModeKind::Heave), first(ModeKind::Torsion)) else {
-        return EstimatesResult::none();
+        return EstimatesResult::none(&missing_modes(first(ModeKind::Heave).is_some(), first(ModeKind::Torsion).is_some(), modes.len()));
     };
     let integral = |mode: &crate::model::ModalMode, c: usize| {
         let v = DMatrix::from_fn(m.positions.len(), 1, |r, _| mode.at(r)[c]);

@@ -454,7 +454,8 @@ function render() {
   for (const [id, key] of [['selberg', 'selberg'], ['rocard', 'rocard'], ['van-der-put', 'van_der_put']]) {
     const v = r.estimates?.[key];
     const basis = r.estimates?.basis?.[key];
-    setValue(id, v, { none: 'not applicable' });
+    // A null estimate says why (estimates.reasons: f_h >= f_t, no torsion mode computed, ...).
+    setValue(id, v, { none: r.estimates?.reasons?.[key] ?? 'not applicable' });
     if (v != null) $(id).textContent += basis && !basis.verified ? ' m/s (unverified formula)' : ' m/s';
     $(id).title = basis ? `Assumes: ${basis.assumes}. Source: ${basis.source}. Check: ${basis.check}.` : '';
   }
