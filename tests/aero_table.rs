@@ -373,3 +373,35 @@ fn tabulated_flat_plate_interpolates_to_the_analytic_values() {
     );
     assert!(worst.iter().all(|&w| w < TABULATED_FLAT_PLATE_TOL), "{worst:?}");
 }
+
+/// Review item 12 of issue 21: the row limit counts a CSV's data rows, as the table holds them,
+/// not its lines. A CSV of exactly `max_table_rows` data rows, with a header, a comment and blank
+/// lines, is accepted (before, its 5 + 4 lines were over the limit of 5 and it was refused); one
+/// data row more is refused at `derivatives.table.csv`, as the same table in JSON rows is at
+/// `derivatives.table.reduced_velocity`.
+#[test]
+fn the_row_limit_counts_a_csvs_data_rows() {
+    use serde_json::json;
+    use stripflutter::model::{examples, validate};
+    let limits = validate::Limits { max_table_rows: 5, ..validate::Limits::default() };
+    let model = |table: serde_json::Value| {
+        let mut v = examples::example("plate-section").unwrap();
+        v["derivatives"] = json!({ "table": table });
+        validate::parse(&v, &limits).map(|_| ())
+    };
+    let rows = |n: usize| (1..=n).map(|i| format!("{i},{}\n", -0.5 * i as f64)).collect::<String>();
+    let csv = |n: usize| json!({"convention": "this_tool", "csv": format!("# measured\nU/fB,H1\n\n{}\n", rows(n))});
+    model(csv(5)).unwrap_or_else(|e| panic!("5 data rows with a limit of 5: {e}"));
+    let problems = |r: Result<(), Error>| match r {
+        Err(Error::Invalid(list)) => list.into_iter().map(|f| f.to_string()).collect::<Vec<_>>(),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(problems(model(csv(6))), ["derivatives.table.csv = 6 rows: the table may hold at most 5 rows"]);
+    let json_rows = |n: usize| {
+        let ur: Vec<f64> = (1..=n).map(|i| i as f64).collect();
+        let h1: Vec<f64> = ur.iter().map(|u| -0.5 * u).collect();
+        json!({"convention": "this_tool", "reduced_velocity": ur, "columns": {"H1": h1}})
+    };
+    model(json_rows(5)).unwrap();
+    assert_eq!(problems(model(json_rows(6))), ["derivatives.table.reduced_velocity = 6 rows: the table may hold at most 5 rows"]);
+}

@@ -368,6 +368,20 @@ fn csv_rows<'a>(
     (reduced_velocity, columns)
 }
 
+/// The lines of CSV text a table is read from, `(line number from 1, trimmed text)`: the header
+/// and the data rows, without blank lines and `#` comments (and a spreadsheet's byte-order mark).
+fn csv_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+}
+
+/// The data rows of CSV text, as [`DerivativeTable::from_csv`] reads them (the lines after the
+/// header, without blank lines and comments), counted without reading a cell: what a table's row
+/// limit applies to before the text is parsed.
+pub fn csv_data_rows(text: &str) -> usize {
+    csv_lines(text).count().saturating_sub(1)
+}
+
 /// One CSV cell as a number; else the problem at `path` and NaN (the table is then rejected, so
 /// the NaN is never returned).
 fn csv_number(cell: &str, path: String, errors: &mut Vec<FieldError>) -> f64 {
@@ -397,12 +411,7 @@ impl DerivativeTable {
     pub fn from_csv(text: &str, convention: TableConvention) -> Result<DerivativeTable> {
         let mut errors = Vec::new();
         // A byte-order mark (spreadsheet exports) is not part of the first header cell.
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(i, l)| (i + 1, l.trim()))
-            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let mut lines = csv_lines(text);
         let Some((header_line, header)) = lines.next() else {
             return Err(Error::field(
                 format!("{TABLE_PATH}.csv"),

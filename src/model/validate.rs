@@ -58,7 +58,8 @@ pub struct Limits {
     pub max_wind_speeds: usize,
     /// Largest number of natural modes asked for (also the largest mode number in `analysis.modes`).
     pub max_modes: usize,
-    /// Largest number of rows of a measured derivative table (JSON columns or CSV lines).
+    /// Largest number of rows of a measured derivative table (JSON rows, or CSV data rows: blank
+    /// lines, comments and the header not counted), [`Limits::table_rows`].
     pub max_table_rows: usize,
 }
 
@@ -74,6 +75,13 @@ impl Limits {
     /// since the size policy (the default 6000, `--max-unknowns`) belongs to the caller of [`parse`].
     pub fn ceiling() -> Limits {
         Limits { max_unknowns: crate::structure::assembly::MAX_UNKNOWNS, ..Limits::default() }
+    }
+
+    /// The problem of a derivative table of `rows` rows at `path` beyond [`Limits::max_table_rows`]:
+    /// the one row limit, for JSON rows (`derivatives.table.reduced_velocity`) and for CSV data
+    /// rows counted before the text is read (`derivatives.table.csv`).
+    pub fn table_rows(&self, path: &str, rows: usize) -> Option<FieldError> {
+        (rows > self.max_table_rows).then(|| FieldError::new(path, format!("{rows} rows"), format!("the table may hold at most {} rows", self.max_table_rows)))
     }
 }
 
@@ -871,10 +879,10 @@ fn table(w: &mut Walker, t: &Value, limits: &Limits) {
         }
         (None, None) => w.err(&format!("{TABLE_PATH}.reduced_velocity"), "missing", "a table needs reduced_velocity (with columns) or csv"),
         (Some(Value::String(text)), None) => {
-            // A guard before reading the text at all (the typed check limits the rows it holds).
-            let lines = text.lines().count();
-            if lines > limits.max_table_rows {
-                w.err(&format!("{TABLE_PATH}.csv"), format!("{lines} lines"), &format!("the table may hold at most {} rows", limits.max_table_rows));
+            // The row limit before reading a cell (the typed check applies the same limit to
+            // the rows the table holds).
+            if let Some(e) = limits.table_rows(&format!("{TABLE_PATH}.csv"), crate::aero::table::csv_data_rows(text)) {
+                w.errors.push(e);
             } else {
                 match DerivativeTable::from_csv(text, TableConvention::ThisTool) {
                     Ok(table) => w.csv_table = Some(table),
@@ -1236,15 +1244,9 @@ impl Findings {
 
     /// A measured table: at most `max_table_rows` rows, then its own rules.
     fn table(&mut self, t: &crate::aero::DerivativeTable, limits: &Limits) {
-        let rows = t.reduced_velocity.len();
-        if rows > limits.max_table_rows {
-            self.error(
-                format!("{}.reduced_velocity", crate::aero::TABLE_PATH),
-                format!("{rows} rows"),
-                format!("the table may hold at most {} rows", limits.max_table_rows),
-            );
-        } else {
-            self.errors.extend(t.validate());
+        match limits.table_rows(&format!("{}.reduced_velocity", crate::aero::TABLE_PATH), t.reduced_velocity.len()) {
+            Some(e) => self.errors.push(e),
+            None => self.errors.extend(t.validate()),
         }
     }
 }
