@@ -930,9 +930,7 @@ pub const MAX_ASPECT: f64 = 1e4;
 /// `D = E t^3 / (12 (1 - nu^2))` (a simply supported strip) in [`FREQUENCY_RANGE_HZ`].
 fn deck_scale(d: &crate::model::Deck) -> Vec<FieldError> {
     let mut e = Vec::new();
-    if d.thickness >= d.width {
-        e.push(FieldError::new("deck.thickness", num(d.thickness), format!("must be less than the width ({}): the deck is a thin plate", num(d.width))));
-    }
+    e.extend(crate::structure::segments::flat_thickness("deck.thickness", d.thickness, d.width));
     let slender = d.span.max(d.width) / d.thickness;
     if slender > MAX_SLENDERNESS {
         e.push(FieldError::new(

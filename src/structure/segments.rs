@@ -18,7 +18,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::error::FieldError;
-use crate::fields::{num, rule, Choice};
+use crate::fields::{check_at, num, Choice};
 use crate::structure::section::{LineMass, Material};
 use crate::structure::spans::END_TOLERANCE;
 
@@ -220,6 +220,14 @@ pub fn segment_of(zones: &[Zone], a: f64, b: f64) -> Option<usize> {
     zones.iter().find(|z| z.from <= mid && mid <= z.to).map(|z| z.segment)
 }
 
+/// The problem of a flat plate's thickness `t` [m] at `path` that is not below the deck's width
+/// `B` [m] (a finite `t` in its range; `B` finite): the one rule for `deck.thickness` and a flat
+/// deck's `deck.segments[k].thickness`.
+pub fn flat_thickness(path: impl Into<String>, thickness: f64, width: f64) -> Option<FieldError> {
+    (thickness.is_finite() && width.is_finite() && thickness >= width)
+        .then(|| FieldError::new(path, num(thickness), format!("must be less than the width ({}): the deck is a thin plate", num(width))))
+}
+
 /// The checks of the segments' properties against the deck (every problem pushed to `errors`):
 /// on a flat plate only its four fields, on a cross-section only materials, plates and line
 /// masses; each number by its field's rule, thicknesses below the plate's width (`width` [m] for
@@ -238,14 +246,10 @@ pub fn check_properties(
             None => {
                 for (name, value) in plate_fields {
                     if let Some(v) = value {
-                        if let Some(r) = rule(&format!("{PATH}.{name}"), v) {
-                            errors.push(FieldError::new(format!("{path}.{name}"), num(v), r));
-                        }
+                        errors.extend(check_at(&format!("{PATH}.{name}"), format!("{path}.{name}"), v));
                     }
                 }
-                if let Some(t) = s.thickness.filter(|&t| t.is_finite() && width.is_finite() && t >= width) {
-                    errors.push(FieldError::new(format!("{path}.thickness"), num(t), format!("must be less than the width ({}): the deck is a thin plate", num(width))));
-                }
+                errors.extend(s.thickness.and_then(|t| flat_thickness(format!("{path}.thickness"), t, width)));
                 for (name, given) in [("materials", !s.materials.is_empty()), ("plates", !s.plates.is_empty()), ("line_masses", s.line_masses.is_some())] {
                     if given {
                         errors.push(FieldError::new(format!("{path}.{name}"), "[...]", "belongs to a cross-section deck: a flat plate's segment gives thickness, young_modulus, poisson_ratio or density"));
@@ -271,8 +275,8 @@ pub fn check_properties(
                         errors.push(FieldError::new(format!("{p}.plate"), change.plate, "names a plate twice in one segment"));
                     }
                     if let Some(t) = change.thickness {
-                        if let Some(r) = rule("deck.segments.plates.thickness", t) {
-                            errors.push(FieldError::new(format!("{p}.thickness"), num(t), r));
+                        if let Some(e) = check_at("deck.segments.plates.thickness", format!("{p}.thickness"), t) {
+                            errors.push(e);
                         } else if let Some(plate) = section.plates.get(change.plate) {
                             let node = |n: usize| section.nodes.get(n).copied().unwrap_or([f64::NAN; 2]);
                             if let Some(r) = crate::structure::section::geometry::thin(t, node(plate.from), node(plate.to)) {
@@ -303,9 +307,7 @@ pub fn check_properties(
                         ));
                     }
                     for (field, v) in [("mass", lm.mass), ("mass_moment", lm.mass_moment)] {
-                        if let Some(r) = rule(&format!("deck.cross_section.line_masses.{field}"), v) {
-                            errors.push(FieldError::new(format!("{p}.{field}"), num(v), r));
-                        }
+                        errors.extend(check_at(&format!("deck.cross_section.line_masses.{field}"), format!("{p}.{field}"), v));
                     }
                 }
             }
