@@ -269,7 +269,7 @@ impl Reference {
          (axis[1], self.height, format!("must lie within one width (B = {width} m) of the height of the model's axis z = {z} m: on the section (check units: m)"))]
         .into_iter()
         .enumerate()
-        .filter(|(_, (v, centre, _))| !((v - centre).abs() <= b))
+        .filter(|(_, (v, centre, _))| (v - centre).abs() > b) // finite: the table is checked first
         .map(|(i, (v, _, rule))| FieldError::new(format!("{TABLE_PATH}.axis[{i}]"), num(v), rule))
         .collect()
     }
