@@ -3,11 +3,14 @@
 //! and torsion modes (paper Eq. 21-22), which gives mode `i` the ratio
 //! `zeta_i = a / (2 w_i) + b w_i / 2`, `zeta` at both anchors.
 //!
-//! Fallback: without a symmetric heave or torsion mode among the computed modes, the anchor is
-//! the first or last followed mode ([`run_rayleigh`]); when both anchors are one frequency `w`,
-//! the coefficients are the limit of Eq. 21-22 as `w2 -> w1 = w`: `a = zeta w`, `b = zeta / w`,
-//! the ratio `zeta` at `w` and `zeta/2 (w/w_i + w_i/w)` (more) at every other mode. The run
-//! says so in a warning ([`rayleigh_warning`]).
+//! Fallback: without a symmetric heave or torsion mode among the computed modes (or with both at
+//! one frequency), the anchors are the lowest and the highest frequency among the followed modes
+//! ([`rayleigh_anchors`]), so each followed mode has `zeta_i <= zeta`, `zeta` at those two. Only
+//! when every followed mode has one frequency `w` do the anchors coincide; the coefficients are
+//! then the limit of Eq. 21-22 as `w2 -> w1 = w`, `a = zeta w`, `b = zeta / w`, exact at `w`
+//! (multi-mode with `analysis.damping = "rayleigh"` takes the modal `2 zeta omega_i` then,
+//! [`super::modal_damping`]). The run says so in a warning ([`rayleigh_warning`]). Anchors that
+//! are not finite or sum to zero are an error.
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -152,66 +155,103 @@ pub fn full_mode_matrices(model: &Model, wind_speed: f64, reduced_frequency: f64
     let setup = deck_setup(model)?;
     let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
     let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
-    let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used);
+    let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used)?;
     let forces = Forces::new(model, deck_reference(&setup.kinematics, setup.deck.width()))?;
     FullSystem::new(forces, &setup.deck, &load, rayleigh).matrices(wind_speed, reduced_frequency)
 }
 
-/// The anchor modes of a run's Rayleigh damping: the first symmetric heave and torsion modes
-/// among `modes`, or (fallback) the first and the last followed mode of `used`.
+/// The anchor modes of a run's Rayleigh damping, lower frequency first: the first symmetric heave
+/// and torsion modes among `modes` (Eq. 21-22) when both exist at two frequencies, or (fallback)
+/// the followed modes of `used` with the lowest and the highest frequency, so every followed mode
+/// between them gets `zeta_i <= zeta`; these are one frequency only when every followed mode is.
 fn rayleigh_anchors<'m>(modes: &'m [Mode], used: &[&'m Mode]) -> (&'m Mode, &'m Mode) {
-    let heave = first_of(modes, ModeKind::Heave).unwrap_or(used[0]);
-    let torsion = first_of(modes, ModeKind::Torsion).unwrap_or(used[used.len() - 1]);
-    (heave, torsion)
+    if let (Some(h), Some(t)) = (first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion)) {
+        if h.angular_frequency != t.angular_frequency {
+            return if h.angular_frequency < t.angular_frequency { (h, t) } else { (t, h) };
+        }
+    }
+    let by_frequency = |a: &&&Mode, b: &&&Mode| a.angular_frequency.total_cmp(&b.angular_frequency);
+    let low = used.iter().min_by(by_frequency).expect("a run follows at least one mode");
+    let high = used.iter().max_by(by_frequency).expect("a run follows at least one mode");
+    (low, high)
+}
+
+/// Whether the anchors of [`rayleigh_anchors`] are one frequency (every followed mode is then).
+pub(super) fn rayleigh_anchors_coincide(modes: &[Mode], used: &[&Mode]) -> bool {
+    let (low, high) = rayleigh_anchors(modes, used);
+    low.angular_frequency == high.angular_frequency
 }
 
 /// Rayleigh coefficients of a run, at [`rayleigh_anchors`].
-pub(super) fn run_rayleigh(zeta: f64, modes: &[Mode], used: &[&Mode]) -> (f64, f64) {
-    let (heave, torsion) = rayleigh_anchors(modes, used);
-    rayleigh_coefficients(zeta, heave.angular_frequency, torsion.angular_frequency)
+pub(super) fn run_rayleigh(zeta: f64, modes: &[Mode], used: &[&Mode]) -> Result<(f64, f64)> {
+    let (low, high) = rayleigh_anchors(modes, used);
+    rayleigh_coefficients(zeta, low.angular_frequency, high.angular_frequency)
 }
 
-/// What the run says when its Rayleigh damping (ratio `zeta > 0`) falls back: an anchor that is
-/// not the first symmetric heave or torsion mode, and anchors at one frequency (module docs).
-pub(super) fn rayleigh_warning(zeta: f64, modes: &[Mode], used: &[&Mode]) -> Option<String> {
+/// What the run says when its Rayleigh damping (ratio `zeta > 0`) falls back (module docs): the
+/// anchors are not the first symmetric heave and torsion at two frequencies. `modal` is a
+/// multi-mode run, which then takes the modal `2 zeta omega_i` when the anchors coincide.
+pub(super) fn rayleigh_warning(zeta: f64, modes: &[Mode], used: &[&Mode], modal: bool) -> Option<String> {
     if !(zeta > 0.0) {
         return None;
     }
-    let (heave, torsion) = rayleigh_anchors(modes, used);
-    let missing: Vec<&str> = [(ModeKind::Heave, "heave"), (ModeKind::Torsion, "torsion")]
-        .into_iter()
-        .filter(|(kind, _)| first_of(modes, *kind).is_none())
-        .map(|(_, word)| word)
-        .collect();
-    if missing.is_empty() {
-        return None;
-    }
-    let lacking = format!("the computed modes hold no symmetric {} mode", missing.join(" or "));
-    Some(if heave.angular_frequency == torsion.angular_frequency {
+    let (heave, torsion) = (first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion));
+    let why = match (heave, torsion) {
+        (Some(h), Some(t)) if h.angular_frequency != t.angular_frequency => return None,
+        (Some(h), Some(t)) => format!("the first symmetric heave and torsion modes ({} and {}) have one frequency", h.number, t.number),
+        _ => {
+            let missing: Vec<&str> = [(heave, "heave"), (torsion, "torsion")].into_iter().filter(|(m, _)| m.is_none()).map(|(_, w)| w).collect();
+            format!("the computed modes hold no symmetric {} mode", missing.join(" or "))
+        }
+    };
+    let (low, high) = rayleigh_anchors(modes, used);
+    Some(if low.angular_frequency != high.angular_frequency {
         format!(
-            "Rayleigh damping: {lacking}, so both anchors are mode {} ({} Hz): C_s = a M + b K with a = zeta omega, \
-             b = zeta / omega (the limit of Eq. 21-22 as the anchors meet), damping ratio {zeta} at that mode and \
-             zeta/2 (omega/omega_i + omega_i/omega) at mode i",
-            heave.number,
-            short(heave.frequency_hz)
+            "Rayleigh damping: {why}, so its anchors are modes {} ({} Hz) and {} ({} Hz), the lowest and highest followed \
+             frequencies: damping ratio {zeta} at those two and zeta_i = a/(2 omega_i) + b omega_i/2 (less) between them",
+            low.number,
+            short(low.frequency_hz),
+            high.number,
+            short(high.frequency_hz)
+        )
+    } else if modal {
+        format!(
+            "Rayleigh damping: {why}, and every followed mode has the one frequency {} Hz, so the anchors coincide: \
+             modal damping 2 zeta omega_i, damping ratio {zeta} at each followed mode",
+            short(low.frequency_hz)
         )
     } else {
         format!(
-            "Rayleigh damping: {lacking}, so its anchors are modes {} ({} Hz) and {} ({} Hz), the first and last \
-             followed modes: damping ratio {zeta} at those two",
-            heave.number,
-            short(heave.frequency_hz),
-            torsion.number,
-            short(torsion.frequency_hz)
+            "Rayleigh damping: {why}, and every followed mode has the one frequency {} Hz, so both anchors are mode {}: \
+             C_s = a M + b K with a = zeta omega, b = zeta / omega (the limit of Eq. 21-22 as the anchors meet), \
+             damping ratio {zeta} at that frequency",
+            short(low.frequency_hz),
+            low.number
         )
     })
 }
 
 /// Rayleigh coefficients `(a, b)` of `C_s = a M + b K` for damping ratio `zeta` at the anchor
-/// angular frequencies `w1`, `w2` (Eq. 21-22). At `w1 = w2 = w` this is their limit, `a = zeta w`,
-/// `b = zeta / w`: ratio `zeta` at `w`.
-pub(super) fn rayleigh_coefficients(zeta: f64, w1: f64, w2: f64) -> (f64, f64) {
-    (2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2))
+/// angular frequencies `w1`, `w2` [rad/s] (Eq. 21-22). At `w1 = w2 = w` this is their limit,
+/// `a = zeta w`, `b = zeta / w`: ratio `zeta` at `w`. An error when an anchor is not finite or
+/// `w1 + w2 = 0` (Eq. 21-22 divide by it; a rigid-body mode has `w = 0`).
+pub(super) fn rayleigh_coefficients(zeta: f64, w1: f64, w2: f64) -> Result<(f64, f64)> {
+    if !(w1.is_finite() && w2.is_finite()) {
+        return Err(Error::numerical(
+            "Rayleigh damping",
+            format!("an anchor angular frequency is not finite ({w1} and {w2} rad/s)"),
+        ));
+    }
+    if !(w1 + w2 > 0.0) {
+        return Err(Error::numerical(
+            "Rayleigh damping",
+            format!("the anchor angular frequencies {w1} and {w2} rad/s sum to {} (Eq. 21-22 divide by w1 + w2)", w1 + w2),
+        ));
+    }
+    if w1 == w2 {
+        return Ok((zeta * w1, zeta / w1));
+    }
+    Ok((2.0 * zeta * w1 * w2 / (w1 + w2), 2.0 * zeta / (w1 + w2)))
 }
 
 /// Relative size below which a column of the static aerodynamic stiffness counts as zero: the
@@ -313,4 +353,24 @@ fn static_solver<'a>(deck: &'a DeckModel, rigid: &'a [DVector<f64>], modes: &[Mo
         }
         x
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Eq. 21-22 at two anchors give `zeta` at both (`zeta_i = a/(2 w_i) + b w_i/2`); at one
+    /// anchor their limit; anchors summing to zero or not finite are errors naming why.
+    #[test]
+    fn rayleigh_coefficients_fit_the_anchors_or_say_why_not() {
+        let zeta = 0.02;
+        let ratio = |(a, b): (f64, f64), w: f64| a / (2.0 * w) + b * w / 2.0;
+        let two = rayleigh_coefficients(zeta, 1.0, 3.0).unwrap();
+        assert!((ratio(two, 1.0) - zeta).abs() < 1e-16 && (ratio(two, 3.0) - zeta).abs() < 1e-16);
+        assert_eq!(rayleigh_coefficients(zeta, 2.0, 2.0).unwrap(), (zeta * 2.0, zeta / 2.0));
+        let zero = rayleigh_coefficients(zeta, 0.0, 0.0).unwrap_err().to_string();
+        assert!(zero.contains("sum to 0") && zero.starts_with("Rayleigh damping"), "{zero}");
+        let nan = rayleigh_coefficients(zeta, f64::NAN, 1.0).unwrap_err().to_string();
+        assert!(nan.contains("not finite"), "{nan}");
+    }
 }

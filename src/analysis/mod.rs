@@ -626,14 +626,17 @@ fn run_with(model: &Model, progress: &mut dyn FnMut(f64) -> bool) -> Result<(Run
 /// Structural damping of the followed modes `used` in modal coordinates (mass-normalised modes,
 /// so the damping matrix is diagonal): `2 zeta omega_i` (modal, the default), or with
 /// `analysis.damping = "rayleigh"` `a + b omega_i^2` for Rayleigh's `C_s = a M + b K` fitted to
-/// the ratio zeta at the first symmetric heave and torsion of `modes` (Eq. 21-22, as full-mode).
-pub fn modal_damping(model: &Model, modes: &[Mode], used: &[&Mode]) -> Vec<f64> {
+/// the ratio zeta at the first symmetric heave and torsion of `modes` (Eq. 21-22, as full-mode,
+/// with its fallback anchors); when those anchors coincide (every followed mode at one
+/// frequency), the modal `2 zeta omega_i`, the ratio zeta at each mode (the run warns).
+pub fn modal_damping(model: &Model, modes: &[Mode], used: &[&Mode]) -> Result<Vec<f64>> {
+    let modal = || used.iter().map(|m| 2.0 * model.damping_ratio * m.angular_frequency).collect();
     match model.analysis.damping {
-        Some(crate::model::Damping::Rayleigh) => {
-            let (a, b) = run_rayleigh(model.damping_ratio, modes, used);
-            used.iter().map(|m| a + b * m.angular_frequency.powi(2)).collect()
+        Some(crate::model::Damping::Rayleigh) if !rayleigh_anchors_coincide(modes, used) => {
+            let (a, b) = run_rayleigh(model.damping_ratio, modes, used)?;
+            Ok(used.iter().map(|m| a + b * m.angular_frequency.powi(2)).collect())
         }
-        _ => used.iter().map(|m| 2.0 * model.damping_ratio * m.angular_frequency).collect(),
+        _ => Ok(modal()),
     }
 }
 
@@ -653,7 +656,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let psi = DMatrix::from_columns(&used.iter().map(|m| m.vector.clone()).collect::<Vec<_>>());
     let load = SectionLoad::new(deck, kinematics, model.aero_load);
     let forces = Forces::new(model, deck_reference(kinematics, width))?;
-    let modal = ModalSystem::new(forces.clone(), width, &used, modal_damping(model, modes, &used), &psi, &load);
+    let modal = ModalSystem::new(forces.clone(), width, &used, modal_damping(model, modes, &used)?, &psi, &load);
     let mut fallback = None;
     let divergence = match model.analysis.method {
         Method::MultiMode => modal.divergence_speed()?,
@@ -672,7 +675,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let sweep = match model.analysis.method {
         Method::MultiMode => flutter::sweep(&modal, &modal_starts(&used), speeds, progress),
         Method::FullMode => {
-            let rayleigh = run_rayleigh(model.damping_ratio, modes, &used);
+            let rayleigh = run_rayleigh(model.damping_ratio, modes, &used)?;
             let full = FullSystem::new(forces, deck, &load, rayleigh);
             let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
             flutter::sweep(&full, &starts, speeds, progress)
@@ -680,7 +683,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     };
     let mut warnings = chosen_warnings.clone();
     if model.analysis.method == Method::FullMode || model.analysis.damping == Some(crate::model::Damping::Rayleigh) {
-        warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used));
+        warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used, model.analysis.method == Method::MultiMode));
     }
     warnings.extend(fallback);
     warnings.extend(sweep.warnings.iter().cloned());

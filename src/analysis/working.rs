@@ -426,7 +426,7 @@ fn deck_flutter(
         rows(&DMatrix::from_diagonal(&DVector::from_iterator(n, used.iter().map(|m| m.angular_frequency.powi(2)))));
     w.structural_damping = match model.analysis.method {
         Method::MultiMode => {
-            Some(rows(&DMatrix::from_diagonal(&DVector::from_vec(analysis::modal_damping(model, &setup.modes, used)))))
+            Some(rows(&DMatrix::from_diagonal(&DVector::from_vec(analysis::modal_damping(model, &setup.modes, used)?))))
         }
         Method::FullMode => None,
     };
