@@ -42,7 +42,7 @@ fn box_girder_flutter_matches_its_two_degree_of_freedom_section() {
     let setup = analysis::deck_setup(&model).unwrap();
     let heave = setup.modes.iter().find(|m| m.kind == ModeKind::Heave && m.symmetric == Some(true)).unwrap();
     let torsion = setup.modes.iter().find(|m| m.kind == ModeKind::Torsion).unwrap();
-    let p = setup.deck.properties();
+    let p = setup.deck.properties().unwrap();
     let width = setup.deck.width();
     let mut deck = box_girder();
     deck["analysis"] = json!({"method": "multi_mode", "modes": [heave.number, torsion.number]});

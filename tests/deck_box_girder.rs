@@ -129,7 +129,7 @@ const PROPERTY_TOLERANCE: f64 = 1e-9;
 
 fn properties(model: &Value) -> stripflutter::structure::section::SectionProperties {
     let (m, _) = analysis::parse(model).unwrap();
-    stripflutter::structure::assembly::DeckModel::build(m.deck.as_ref().unwrap(), &m.mesh, &m.supports).unwrap().properties()
+    stripflutter::structure::assembly::DeckModel::build(m.deck.as_ref().unwrap(), &m.mesh, &m.supports).unwrap().properties().unwrap()
 }
 
 fn close(a: f64, b: f64, what: &str) {

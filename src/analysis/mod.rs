@@ -253,19 +253,33 @@ fn structure(model: &Model, count: usize) -> Result<Structure> {
 ///
 /// A cross-section's reference axis passes through the node `loaded_line` names, default the
 /// top-surface node nearest mid-width ([`crate::structure::section::Layout::reference_node`]); its
-/// fit runs over the plates' contour ([`SectionKinematics::folded`]).
-pub fn section_kinematics(model: &Model, deck: &DeckModel) -> SectionKinematics {
+/// fit runs over the plates' contour ([`SectionKinematics::folded`]). A `loaded_line` that names
+/// no nodal line is an error (the validation refuses it first).
+pub fn section_kinematics(model: &Model, deck: &DeckModel) -> Result<SectionKinematics> {
     if !deck.layout.flat {
-        return SectionKinematics::folded(&deck.layout, deck.layout.lines[loaded_node(model, &deck.layout)]);
+        return Ok(SectionKinematics::folded(&deck.layout, deck.layout.lines[loaded_node(model, &deck.layout)?]));
     }
-    let axis = model.loaded_line.and_then(|l| deck.nodal_lines.get(l).copied()).unwrap_or(0.5 * deck.deck.width);
-    SectionKinematics::flat(&deck.nodal_lines, axis)
+    let axis = match model.loaded_line {
+        None => 0.5 * deck.deck.width,
+        Some(l) => *deck.nodal_lines.get(l).ok_or_else(|| no_line(l, deck.nodal_lines.len()))?,
+    };
+    Ok(SectionKinematics::flat(&deck.nodal_lines, axis))
 }
 
 /// The section node of a cross-section's reference axis: `loaded_line`, or the default
-/// [`crate::structure::section::Layout::reference_node`].
-pub fn loaded_node(model: &Model, layout: &crate::structure::section::Layout) -> usize {
-    model.loaded_line.filter(|&l| l < layout.nodes).unwrap_or_else(|| layout.reference_node())
+/// [`crate::structure::section::Layout::reference_node`]; an error when `loaded_line` names no
+/// node of `layout`.
+pub fn loaded_node(model: &Model, layout: &crate::structure::section::Layout) -> Result<usize> {
+    match model.loaded_line {
+        None => Ok(layout.reference_node()),
+        Some(l) if l < layout.nodes => Ok(l),
+        Some(l) => Err(no_line(l, layout.nodes)),
+    }
+}
+
+/// `loaded_line = l` beyond the `lines` nodal lines (or section nodes) there are.
+fn no_line(l: usize, lines: usize) -> Error {
+    Error::field("loaded_line", l, format!("must name a nodal line: 0 to {}", lines.saturating_sub(1)))
 }
 
 /// Natural modes of the model (deck or section).
@@ -284,7 +298,7 @@ pub fn modes(model: &Model) -> Result<ModesResult> {
         .iter()
         .map(|m| NumberedShape { number: m.number, shape: modal::mode_shape(&s.deck, &m.vector, SHAPE_SAMPLES) })
         .collect();
-    let section_properties = (!s.deck.layout.flat).then(|| s.deck.properties());
+    let section_properties = (!s.deck.layout.flat).then(|| s.deck.properties()).transpose()?;
     let legs = s.bridge.as_ref().map(|b| bridge::leg_shapes(b, &s.modes)).unwrap_or_default();
     Ok(ModesResult { unknowns: unknowns(&s.deck, s.bridge.as_ref()), modes: s.modes, shapes, section_properties, legs })
 }
@@ -702,14 +716,14 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         (mode, scaled)
     });
     let (flutter_mode, flutter_vector) = flutter_mode.unzip();
-    let estimates = deck_estimates(model, deck, modes);
+    let estimates = deck_estimates(model, deck, modes)?;
     let result = RunResult {
         unknowns: unknowns(deck, bridge.as_ref()),
         flutter: flutter_result(&sweep, divergence, flutter_mode, width),
         modes: modes.clone(),
         estimates,
         warnings,
-        section_properties: (!deck.layout.flat).then(|| deck.properties()),
+        section_properties: (!deck.layout.flat).then(|| deck.properties()).transpose()?,
     };
     Ok((result, DeckSetup { flutter_vector, ..setup }))
 }
@@ -733,27 +747,27 @@ fn deck_flutter_mode(deck: &DeckModel, load: &SectionLoad, physical: &DVector<Co
 /// Selberg, Rocard and van der Put from the first symmetric heave and torsion modes and the deck's mass
 /// and polar inertia per unit length: a flat plate's m = rho t B and I = rho t B^3 / 12 (about
 /// mid-width), a cross-section's from its strips and line masses (about its mass centre).
-fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> EstimatesResult {
+fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> Result<EstimatesResult> {
     let (Some(deck), Some(h), Some(t)) =
         (&model.deck, first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion))
     else {
-        return EstimatesResult::none();
+        return Ok(EstimatesResult::none());
     };
     let (mass, mass_moment) = if deck.cross_section.is_none() {
         let mass = deck.density * deck.thickness * deck.width;
         (mass, mass * deck.width * deck.width / 12.0)
     } else {
-        let p = built.properties();
+        let p = built.properties()?;
         (p.mass, p.mass_moment)
     };
-    estimates(&crate::aero::estimates::SectionProperties {
+    Ok(estimates(&crate::aero::estimates::SectionProperties {
         width: built.width(),
         mass,
         mass_moment,
         heave_frequency_hz: h.frequency_hz,
         torsion_frequency_hz: t.frequency_hz,
         air_density: model.air_density,
-    })
+    }))
 }
 
 /// The three estimates; `null` where a formula does not apply (e.g. f_h >= f_t).
@@ -814,7 +828,7 @@ pub fn deck_setup(model: &Model) -> Result<DeckSetup> {
     let s = structure(model, needed)?;
     let chosen = chosen_modes(model, &s.modes)?;
     let warnings = chosen_mode_warnings(model, &s.modes);
-    let kinematics = section_kinematics(model, &s.deck);
+    let kinematics = section_kinematics(model, &s.deck)?;
     Ok(DeckSetup { deck: s.deck, modes: s.modes, chosen, kinematics, warnings, bridge: s.bridge, flutter_vector: None })
 }
 

@@ -141,7 +141,7 @@ pub fn section_summary(model: &Model) -> Result<Option<SectionSummary>> {
     let Some(deck) = &model.deck else { return Ok(None) };
     let Some(section) = &deck.cross_section else { return Ok(None) };
     let layout = Layout::section(section, &deck.materials)?;
-    Ok(Some(SectionSummary { properties: properties(&layout), loaded_node: loaded_node(model, &layout) }))
+    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)? }))
 }
 
 #[cfg(test)]
@@ -156,7 +156,7 @@ mod tests {
         let (model, _) = super::super::parse(&value).unwrap();
         let summary = section_summary(&model).unwrap().unwrap();
         let deck = DeckModel::build(model.deck.as_ref().unwrap(), &model.mesh, &model.supports).unwrap();
-        assert_eq!(summary.properties, deck.properties());
+        assert_eq!(summary.properties, deck.properties().unwrap());
         assert_eq!(summary.loaded_node, deck.layout.reference_node());
     }
 

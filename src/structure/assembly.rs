@@ -239,8 +239,9 @@ impl DeckModel {
         0.5 * (lo + hi)
     }
 
-    /// The section's properties from its strips.
-    pub fn properties(&self) -> SectionProperties {
+    /// The section's properties from its strips (an error when they cannot be computed:
+    /// [`properties::properties`]).
+    pub fn properties(&self) -> Result<SectionProperties> {
         properties::properties(&self.layout)
     }
 

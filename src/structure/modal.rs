@@ -112,7 +112,7 @@ pub fn natural_modes_with(model: &DeckModel, count: usize, solver: Solver) -> Re
         .enumerate()
         .map(|(i, (lambda, vector))| {
             let omega = if i < rigid_count { 0.0 } else { lambda.max(0.0).sqrt() };
-            let (kind, symmetric) = if i < rigid_count { (ModeKind::Rigid, None) } else { classify(model, &vector) };
+            let (kind, symmetric) = if i < rigid_count { (ModeKind::Rigid, None) } else { classify(model, &vector)? };
             let shape = if kind == ModeKind::Rigid {
                 "rigid".to_string()
             } else {
@@ -126,7 +126,7 @@ pub fn natural_modes_with(model: &DeckModel, count: usize, solver: Solver) -> Re
                 };
                 format!("{prefix}{} {order}", kind_word(kind))
             };
-            Mode {
+            Ok(Mode {
                 number: i + 1,
                 frequency_hz: omega / (2.0 * std::f64::consts::PI),
                 angular_frequency: omega,
@@ -134,9 +134,9 @@ pub fn natural_modes_with(model: &DeckModel, count: usize, solver: Solver) -> Re
                 kind,
                 symmetric,
                 vector,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<Vec<Mode>>>()?;
     Ok(modes)
 }
 
@@ -189,8 +189,9 @@ pub fn mode_shape(model: &DeckModel, vector: &DVector<f64>, samples: usize) -> M
 }
 
 /// Kind and mid-span symmetry of an elastic mode of the deck, from its reduced vector (module
-/// documentation).
-pub fn classify(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Option<bool>) {
+/// documentation); an error when a cross-section's rigid fit cannot be formed
+/// ([`classify_section`]).
+pub fn classify(model: &DeckModel, vector: &DVector<f64>) -> Result<(ModeKind, Option<bool>)> {
     if !model.layout.flat {
         return classify_section(model, vector);
     }
@@ -217,11 +218,11 @@ pub fn classify(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Option<b
         }
     }
     let total = heave + torsion + lateral + longitudinal;
-    verdict(
+    Ok(verdict(
         &[(heave, ModeKind::Heave), (torsion, ModeKind::Torsion), (lateral, ModeKind::Lateral), (longitudinal, ModeKind::Longitudinal)],
         mirror,
         total,
-    )
+    ))
 }
 
 /// The verdict of a classification: the kind with the largest share of the motion (the first
@@ -248,7 +249,7 @@ fn verdict(shares: &[(f64, ModeKind)], mirror: f64, total: f64) -> (ModeKind, Op
 /// as lateral, `theta_0^2 r^2` as torsion, what the fit leaves as distortion and `v^2` as
 /// longitudinal motion, each summed over the wall length. Symmetry about the middle of the deck
 /// as for the flat plate.
-fn classify_section(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Option<bool>) {
+fn classify_section(model: &DeckModel, vector: &DVector<f64>) -> Result<(ModeKind, Option<bool>)> {
     let layout = &model.layout;
     let lines = layout.lines.len();
     let mut weight = vec![0.0; lines];
@@ -256,7 +257,7 @@ fn classify_section(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Opti
         weight[s.from] += 0.5 * s.width;
         weight[s.to] += 0.5 * s.width;
     }
-    let centre = model.properties().shear_centre;
+    let centre = model.properties()?.shear_centre;
     let along = (4 * model.basis.sections() + 1).max(41);
     let length = model.length();
     let grid: Vec<Vec<[f64; 4]>> = (0..along)
@@ -274,7 +275,14 @@ fn classify_section(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Opti
         let rw = nalgebra::Vector3::new(0.0, 1.0, dx);
         normal += (ru * ru.transpose() + rw * rw.transpose()) * weight[l];
     }
-    let inverse = normal.try_inverse().unwrap_or_else(nalgebra::Matrix3::zeros);
+    // Singular only when every nodal line is at the shear centre (one point): not a section the
+    // geometry's checks accept, an error all the same.
+    let inverse = normal.try_inverse().filter(|m| m.iter().all(|v| v.is_finite())).ok_or_else(|| {
+        Error::numerical(
+            "mode classification",
+            format!("the rigid fit of the cross-section is singular: its {lines} nodal lines do not fix a rotation about the shear centre"),
+        )
+    })?;
     let (mut heave, mut torsion, mut lateral, mut longitudinal, mut distortion, mut mirror) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     let total_weight: f64 = weight.iter().sum();
     let polar: f64 = layout
@@ -313,7 +321,7 @@ fn classify_section(model: &DeckModel, vector: &DVector<f64>) -> (ModeKind, Opti
         (longitudinal, ModeKind::Longitudinal),
         (distortion, ModeKind::Distortion),
     ];
-    verdict(&shares, mirror, total)
+    Ok(verdict(&shares, mirror, total))
 }
 
 /// The columns of `modes` made M-orthonormal on the deck's mass ([`mass_orthonormal_by`]).

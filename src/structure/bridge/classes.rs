@@ -107,12 +107,12 @@ impl BridgeModel {
         let pencil = Deflated::new(ProfilePencil::new(&self.stiffness, &self.mass, STEP)?, &rigid);
         pairs.extend(lanczos::lowest(&pencil, &rigid, count - rigid_count, STEP)?);
         let mut counters: HashMap<(ModeKind, Option<bool>), usize> = HashMap::new();
-        Ok(pairs
+        pairs
             .into_iter()
             .enumerate()
             .map(|(i, (lambda, vector))| {
                 if i < rigid_count {
-                    return Mode {
+                    return Ok(Mode {
                         number: i + 1,
                         frequency_hz: 0.0,
                         angular_frequency: 0.0,
@@ -120,12 +120,12 @@ impl BridgeModel {
                         kind: ModeKind::Rigid,
                         symmetric: None,
                         vector,
-                    };
+                    });
                 }
                 let (kind, symmetric) = if self.tower_share(&vector) > TOWER_SHARE {
                     (ModeKind::Tower, None)
                 } else {
-                    classify(deck, &self.deck_part(&vector))
+                    classify(deck, &self.deck_part(&vector))?
                 };
                 let order = counters.entry((kind, symmetric)).or_insert(0);
                 *order += 1;
@@ -135,7 +135,7 @@ impl BridgeModel {
                     None => "",
                 };
                 let omega = lambda.max(0.0).sqrt();
-                Mode {
+                Ok(Mode {
                     number: i + 1,
                     frequency_hz: omega / (2.0 * std::f64::consts::PI),
                     angular_frequency: omega,
@@ -143,9 +143,9 @@ impl BridgeModel {
                     kind,
                     symmetric,
                     vector,
-                }
+                })
             })
-            .collect())
+            .collect()
     }
 
     /// The rigid-body modes of the bridge on `deck`, M-orthonormal: the deck's rigid motions with

@@ -17,6 +17,12 @@
 //!   (`int omega x t ds = int omega z t ds = 0`); the warping constant `I_w = int omega^2 t ds`
 //!   there, with `int omega t ds = 0`. `omega` is affine in the pole, so three poles give it.
 //!
+//! Errors, not substitutes: walls all on one line leave the shear centre undetermined along that
+//! line (the system for its two coordinates is singular; a flat deck is `deck.width` and
+//! `deck.thickness`, not a cross-section), and a warping system that cannot be factored (walls
+//! that do not form one connected section, which the geometry's checks already refuse) gives no
+//! warping function.
+//!
 //! Area, centroid, second moments and torsion are geometric (not weighted by the materials'
 //! moduli); the masses use each plate's density.
 
@@ -24,6 +30,18 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::geometry::Layout;
+use crate::{Error, Result};
+
+/// A number in six significant digits, for messages.
+fn short(v: f64) -> String {
+    format!("{v:.6e}")
+}
+
+/// Relative size `|det A| / max|A_ij|^2` of the shear-centre system below which it is singular:
+/// `det A / max|A_ij|^2` is about the ratio of the section's principal second moments (of its
+/// walls' lines), exactly 0 for walls on one line and ~1e-16 from rounding when that line is
+/// inclined; 1e-12 still accepts a box 1e-6 as deep as wide.
+const SINGULAR_SHEAR_CENTRE: f64 = 1e-12;
 
 /// Properties of a cross-section per unit length.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -57,8 +75,9 @@ fn linear_product(b: f64, t: f64, f: [f64; 2], g: [f64; 2]) -> f64 {
     t * b * (2.0 * f[0] * g[0] + f[0] * g[1] + f[1] * g[0] + 2.0 * f[1] * g[1]) / 6.0
 }
 
-/// The properties of `layout`.
-pub fn properties(layout: &Layout) -> SectionProperties {
+/// The properties of `layout`; an error when its shear centre or warping function cannot be
+/// computed (module docs).
+pub fn properties(layout: &Layout) -> Result<SectionProperties> {
     let lines = &layout.lines;
     let strips = &layout.strips;
     let ends = |k: usize| (lines[strips[k].from], lines[strips[k].to]);
@@ -115,9 +134,9 @@ pub fn properties(layout: &Layout) -> SectionProperties {
     // Torsion: the warping function for poles at the centroid and one metre along x and z.
     let open: f64 = strips.iter().map(|s| s.width * s.thickness.powi(3) / 3.0).sum();
     let at = |pole: [f64; 2]| warping(layout, pole);
-    let (omega0, closed) = at(centroid);
-    let (omega_x, _) = at([centroid[0] + 1.0, centroid[1]]);
-    let (omega_z, _) = at([centroid[0], centroid[1] + 1.0]);
+    let (omega0, closed) = at(centroid)?;
+    let (omega_x, _) = at([centroid[0] + 1.0, centroid[1]])?;
+    let (omega_z, _) = at([centroid[0], centroid[1] + 1.0])?;
     let product = |omega: &DVector<f64>, c: usize| -> f64 {
         (0..strips.len())
             .map(|k| {
@@ -130,14 +149,30 @@ pub fn properties(layout: &Layout) -> SectionProperties {
     let (dx, dz) = (&omega_x - &omega0, &omega_z - &omega0);
     let a = nalgebra::Matrix2::new(product(&dx, 0), product(&dz, 0), product(&dx, 1), product(&dz, 1));
     let rhs = nalgebra::Vector2::new(-product(&omega0, 0), -product(&omega0, 1));
-    let shift = a.lu().solve(&rhs).unwrap_or_else(nalgebra::Vector2::zeros);
+    let size = a.amax();
+    let shift = match a.lu().solve(&rhs) {
+        Some(shift) if a.determinant().abs() > SINGULAR_SHEAR_CENTRE * size * size && shift.iter().all(|v| v.is_finite()) => shift,
+        _ => {
+            return Err(Error::field(
+                "deck.cross_section",
+                format!("{} plates", layout.strips.iter().filter_map(|s| s.plate).max().map_or(0, |p| p + 1)),
+                format!(
+                    "all walls lie on one line (second moments of the walls about the centroid {} and {} m^4, product {} m^4), \
+                     so the shear centre is undetermined along it; a flat deck is deck.width and deck.thickness without a cross_section",
+                    short(iv),
+                    short(il),
+                    short(ixz)
+                ),
+            ))
+        }
+    };
     let shear_centre = [centroid[0] + shift[0], centroid[1] + shift[1]];
     let mut omega = omega0 + dx * shift[0] + dz * shift[1];
     let mean: f64 = strips.iter().map(|s| linear_product(s.width, s.thickness, [omega[s.from], omega[s.to]], [1.0, 1.0])).sum::<f64>() / area;
     omega.add_scalar_mut(-mean);
     let warping_constant =
         strips.iter().map(|s| linear_product(s.width, s.thickness, [omega[s.from], omega[s.to]], [omega[s.from], omega[s.to]])).sum();
-    SectionProperties {
+    Ok(SectionProperties {
         area,
         mass,
         mass_moment,
@@ -149,14 +184,14 @@ pub fn properties(layout: &Layout) -> SectionProperties {
         product_moment: ixz,
         torsion_constant: open + closed,
         warping_constant,
-    }
+    })
 }
 
 /// The warping function at the nodal lines for `pole` (zero at line 0) and the closed-cell part of
 /// the torsion constant `min int t (r + omega')^2 ds`: each strip's `r` is constant (the signed
 /// distance of its line from the pole) and `omega'` is `(omega_j - omega_i)/b`, so the minimum is a
 /// weighted least-squares problem on the graph of the walls.
-fn warping(layout: &Layout, pole: [f64; 2]) -> (DVector<f64>, f64) {
+fn warping(layout: &Layout, pole: [f64; 2]) -> Result<(DVector<f64>, f64)> {
     let n = layout.lines.len();
     let mut k = DMatrix::<f64>::zeros(n, n);
     let mut f = DVector::<f64>::zeros(n);
@@ -184,7 +219,12 @@ fn warping(layout: &Layout, pole: [f64; 2]) -> (DVector<f64>, f64) {
         k[(j, 0)] = 0.0;
     }
     f[0] = 0.0;
-    let omega = k.clone().cholesky().map(|c| c.solve(&f)).unwrap_or_else(|| DVector::zeros(n));
+    let omega = k.cholesky().map(|c| c.solve(&f)).filter(|o| o.iter().all(|v| v.is_finite())).ok_or_else(|| {
+        Error::numerical(
+            "section properties",
+            format!("the warping function's system ({n} nodal lines) is not positive definite: the walls do not form one connected section"),
+        )
+    })?;
     let closed = layout
         .strips
         .iter()
@@ -194,5 +234,5 @@ fn warping(layout: &Layout, pole: [f64; 2]) -> (DVector<f64>, f64) {
             s.thickness * s.width * shear * shear
         })
         .sum();
-    (omega, closed)
+    Ok((omega, closed))
 }
