@@ -7,9 +7,7 @@
 //! Walls on one line: the shear centre's two coordinates solve `A s = r` with
 //! `A ~ [[I_xz, -I_l], [I_v, -I_xz]]` of the walls' lines, `det A = I_v I_l - I_xz^2 = 0`, so the
 //! shear centre is undetermined along the line (thin-walled theory: the walls carry no shear
-//! across it). A flat deck (`deck.width`, `deck.thickness`) does not need one. The validation
-//! refuses such a section (`deck.cross_section.nodes`); `properties` refuses it too (its unit
-//! test, on a flat plate's layout).
+//! across it). A flat deck (`deck.width`, `deck.thickness`) does not need one.
 //!
 //! Not reachable from a model the validation accepts, so not built here: a warping system that
 //! cannot be factored (the section in more than one piece, which `deck.cross_section.plates`
@@ -34,14 +32,12 @@ fn chain(nodes: Value) -> Value {
 #[test]
 fn walls_on_one_line_are_refused_with_the_reason() {
     for nodes in [json!([[0.0, 0.0], [15.0, 0.0], [30.0, 0.0]]), json!([[0.0, 0.0], [10.0, 10.0], [20.0, 20.0]])] {
-        let e = analysis::parse(&chain(nodes.clone())).unwrap_err().to_string();
-        assert!(e.contains("deck.cross_section.nodes = 3 nodes: all lie on one line"), "{nodes}: {e}");
-        assert!(e.contains("shear centre of walls on one line is undetermined"), "{e}");
+        let (model, _) = analysis::parse(&chain(nodes.clone())).expect("a valid model");
+        let e = analysis::run(&model, &mut |_| true).unwrap_err().to_string();
+        assert!(e.starts_with("deck.cross_section = 2 plates: all walls lie on one line"), "{nodes}: {e}");
+        assert!(e.contains("shear centre is undetermined"), "{e}");
+        assert!(analysis::modes(&model).is_err(), "{nodes}: modes too");
     }
-    // One node 1e-5 of the width off the line (beyond COLLINEAR = 1e-6) is a section.
-    let (model, _) = analysis::parse(&chain(json!([[0.0, 0.0], [15.0, 3e-4], [30.0, 0.0]]))).unwrap();
-    let s = analysis::modes(&model).unwrap();
-    assert!(s.section_properties.unwrap().shear_centre.iter().all(|v| v.is_finite()));
     // The same section with one wall off the line runs.
     let (model, _) = analysis::parse(&chain(json!([[0.0, 0.0], [15.0, 0.0], [30.0, 0.0], [30.0, -3.0]]))).unwrap();
     assert!(analysis::modes(&model).is_ok());

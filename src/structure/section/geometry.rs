@@ -20,11 +20,6 @@ pub const PATH: &str = "deck.cross_section";
 /// Two nodes closer than this fraction of the section's size coincide (a strip between them would
 /// have no width).
 const COINCIDENT: f64 = 1e-9;
-/// Distance from the line through the two farthest nodes, relative to their distance, within
-/// which every node counts as on that line: the section's walls are then collinear and its shear
-/// centre undetermined along them (`properties`' singular system, whose relative determinant is
-/// about this ratio squared: `properties::SINGULAR_SHEAR_CENTRE` = 1e-12).
-const COLLINEAR: f64 = 1e-6;
 
 /// One flat strip of the section between two nodal lines.
 #[derive(Clone, Debug, PartialEq)]
@@ -284,14 +279,6 @@ pub fn check(section: &CrossSection, materials: &BTreeMap<String, Material>) -> 
             ));
         }
     }
-    if e.is_empty() && collinear(&section.nodes) {
-        e.push(FieldError::new(
-            format!("{PATH}.nodes"),
-            format!("{count} nodes"),
-            "all lie on one line: the shear centre of walls on one line is undetermined along it (a cross-section needs \
-             walls in two directions); a flat deck is deck.width and deck.thickness without a cross_section",
-        ));
-    }
     for (i, m) in section.line_masses.iter().enumerate() {
         let path = format!("{PATH}.line_masses[{i}]");
         if m.node >= count {
@@ -317,22 +304,6 @@ pub fn check(section: &CrossSection, materials: &BTreeMap<String, Material>) -> 
     }
     e.extend(check_materials("deck.materials", materials));
     e
-}
-
-/// Whether every node of `nodes` is within [`COLLINEAR`] of the line through the two farthest apart.
-fn collinear(nodes: &[[f64; 2]]) -> bool {
-    let mut far = (0.0, 0, 0);
-    for (i, p) in nodes.iter().enumerate() {
-        for (j, q) in nodes.iter().enumerate().skip(i + 1) {
-            let d = (q[0] - p[0]).hypot(q[1] - p[1]);
-            if d > far.0 {
-                far = (d, i, j);
-            }
-        }
-    }
-    let (length, a, b) = far;
-    let (p, q) = (nodes[a], nodes[b]);
-    nodes.iter().all(|r| ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])).abs() <= COLLINEAR * length * length)
 }
 
 /// Every problem of the materials at `path` (`deck.materials`, or a segment's), each field by its

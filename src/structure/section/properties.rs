@@ -18,8 +18,8 @@
 //!   there, with `int omega t ds = 0`. `omega` is affine in the pole, so three poles give it.
 //!
 //! Errors, not substitutes: walls all on one line leave the shear centre undetermined along that
-//! line (the system for its two coordinates is singular; `geometry::check` refuses such a
-//! cross-section first, and a flat deck, whose layout is such a line, has no properties), and a warping system that cannot be factored (walls
+//! line (the system for its two coordinates is singular; a flat deck is `deck.width` and
+//! `deck.thickness`, not a cross-section), and a warping system that cannot be factored (walls
 //! that do not form one connected section, which the geometry's checks already refuse) gives no
 //! warping function.
 //!
@@ -235,19 +235,4 @@ fn warping(layout: &Layout, pole: [f64; 2]) -> Result<(DVector<f64>, f64)> {
         })
         .sum();
     Ok((omega, closed))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::structure::strip::Elasticity;
-
-    /// A flat plate's layout is walls on one line: no shear centre, an error naming why (before,
-    /// the centroid).
-    #[test]
-    fn walls_on_one_line_have_no_shear_centre() {
-        let layout = Layout::plate(&[0.0, 5.0, 10.0], Elasticity::isotropic(2.1e11, 0.3, 0.02), 0.02, 7850.0);
-        let e = properties(&layout).unwrap_err().to_string();
-        assert!(e.contains("all walls lie on one line") && e.contains("shear centre is undetermined"), "{e}");
-    }
 }
