@@ -696,6 +696,14 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         }
     };
     let mut warnings = chosen_warnings.clone();
+    if !deck.layout.flat && crate::structure::section::properties::walls_on_one_line(&deck.layout) {
+        warnings.push(
+            "deck.cross_section: all walls lie on one line, where thin-walled theory leaves the shear centre undetermined \
+             along it: section_properties.shear_centre is the centre of the plates' own bending stiffness b t^3 \
+             (mid-width for one thickness), on the line"
+                .to_string(),
+        );
+    }
     if model.analysis.method == Method::FullMode || model.analysis.damping == Some(crate::model::Damping::Rayleigh) {
         warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used, model.analysis.method == Method::MultiMode));
     }

@@ -17,11 +17,14 @@
 //!   (`int omega x t ds = int omega z t ds = 0`); the warping constant `I_w = int omega^2 t ds`
 //!   there, with `int omega t ds = 0`. `omega` is affine in the pole, so three poles give it.
 //!
-//! Errors, not substitutes: walls all on one line leave the shear centre undetermined along that
-//! line (the system for its two coordinates is singular; a flat deck is `deck.width` and
-//! `deck.thickness`, not a cross-section), and a warping system that cannot be factored (walls
-//! that do not form one connected section, which the geometry's checks already refuse) gives no
-//! warping function.
+//! Walls all on one line (a flat plate written as a cross-section) leave the shear centre
+//! undetermined along that line in thin-walled theory (the system for its two coordinates is
+//! singular): the walls' lines carry no shear across the line, the plates' own bending does
+//! (`b t^3/12` each, at one curvature), so the shear centre is taken at the `b t^3`-weighted mean
+//! of the plates' mid-points, on the line (mid-width for one thickness); the run says so in a
+//! warning. Otherwise a singular system, and a warping system that cannot be factored (walls
+//! that do not form one connected section, which the geometry's checks already refuse), are
+//! errors, not a zero shift or a zero warping function.
 //!
 //! Area, centroid, second moments and torsion are geometric (not weighted by the materials'
 //! moduli); the masses use each plate's density.
@@ -32,15 +35,34 @@ use serde::Serialize;
 use super::geometry::Layout;
 use crate::{Error, Result};
 
-/// A number in six significant digits, for messages.
-fn short(v: f64) -> String {
-    format!("{v:.6e}")
+/// Distance from the line through the two farthest nodal lines, relative to their distance,
+/// within which every nodal line counts as on that line ([`walls_on_one_line`]): the relative
+/// determinant of the shear-centre system is about this ratio squared, `SINGULAR_SHEAR_CENTRE`.
+const COLLINEAR: f64 = 1e-6;
+
+/// Whether every nodal line of `layout` lies on one line (within [`COLLINEAR`]): a flat plate
+/// written as a cross-section. Thin-walled theory then leaves the shear centre undetermined along
+/// that line, and [`properties`] takes the centre of the plates' own bending stiffness.
+pub fn walls_on_one_line(layout: &Layout) -> bool {
+    let lines = &layout.lines;
+    let mut far = (0.0, 0, 0);
+    for (i, p) in lines.iter().enumerate() {
+        for (j, q) in lines.iter().enumerate().skip(i + 1) {
+            let d = (q[0] - p[0]).hypot(q[1] - p[1]);
+            if d > far.0 {
+                far = (d, i, j);
+            }
+        }
+    }
+    let (length, a, b) = far;
+    let (p, q) = (lines[a], lines[b]);
+    lines.iter().all(|r| ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])).abs() <= COLLINEAR * length * length)
 }
 
 /// Relative size `|det A| / max|A_ij|^2` of the shear-centre system below which it is singular:
 /// `det A / max|A_ij|^2` is about the ratio of the section's principal second moments (of its
-/// walls' lines), exactly 0 for walls on one line and ~1e-16 from rounding when that line is
-/// inclined; 1e-12 still accepts a box 1e-6 as deep as wide.
+/// walls' lines), exactly 0 for walls on one horizontal line and ~1e-16 from rounding when that
+/// line is inclined; 1e-12 still solves a box 1e-6 as deep as wide.
 const SINGULAR_SHEAR_CENTRE: f64 = 1e-12;
 
 /// Properties of a cross-section per unit length.
@@ -150,18 +172,32 @@ pub fn properties(layout: &Layout) -> Result<SectionProperties> {
     let a = nalgebra::Matrix2::new(product(&dx, 0), product(&dz, 0), product(&dx, 1), product(&dz, 1));
     let rhs = nalgebra::Vector2::new(-product(&omega0, 0), -product(&omega0, 1));
     let size = a.amax();
+    let singular = !(a.determinant().abs() > SINGULAR_SHEAR_CENTRE * size * size);
     let shift = match a.lu().solve(&rhs) {
-        Some(shift) if a.determinant().abs() > SINGULAR_SHEAR_CENTRE * size * size && shift.iter().all(|v| v.is_finite()) => shift,
+        Some(shift) if !singular && shift.iter().all(|v| v.is_finite()) => shift,
+        _ if walls_on_one_line(layout) => {
+            // The walls' lines carry no shear across their line; the plates' own bending (b t^3/12
+            // each, at one curvature) does, so its resultant is at the b t^3-weighted mean of
+            // the plates' mid-points, on the line.
+            let (mut weight, mut moment) = (0.0, [0.0; 2]);
+            for (k, s) in strips.iter().enumerate() {
+                let (p, q) = ends(k);
+                let w = s.width * s.thickness.powi(3);
+                weight += w;
+                for c in 0..2 {
+                    moment[c] += w * 0.5 * (p[c] + q[c]);
+                }
+            }
+            nalgebra::Vector2::new(moment[0] / weight - centroid[0], moment[1] / weight - centroid[1])
+        }
         _ => {
-            return Err(Error::field(
-                "deck.cross_section",
-                format!("{} plates", layout.strips.iter().filter_map(|s| s.plate).max().map_or(0, |p| p + 1)),
+            return Err(Error::numerical(
+                "section properties",
                 format!(
-                    "all walls lie on one line (second moments of the walls about the centroid {} and {} m^4, product {} m^4), \
-                     so the shear centre is undetermined along it; a flat deck is deck.width and deck.thickness without a cross_section",
-                    short(iv),
-                    short(il),
-                    short(ixz)
+                    "the shear centre's system is singular (determinant {:e} of entries up to {:e} m^4) although the walls \
+                     are not on one line",
+                    a.determinant(),
+                    size
                 ),
             ))
         }
@@ -235,4 +271,21 @@ fn warping(layout: &Layout, pole: [f64; 2]) -> Result<(DVector<f64>, f64)> {
         })
         .sum();
     Ok((omega, closed))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::structure::strip::Elasticity;
+
+    /// A flat plate's layout is walls on one line: the shear centre at mid-width (one thickness),
+    /// on the line, warping constant 0 (a straight wall does not warp about a pole on it).
+    #[test]
+    fn a_flat_plate_has_its_shear_centre_at_mid_width() {
+        let layout = Layout::plate(&[0.0, 5.0, 10.0, 15.0, 20.0], Elasticity::isotropic(2.1e11, 0.3, 0.02), 0.02, 7850.0);
+        assert!(walls_on_one_line(&layout));
+        let p = properties(&layout).unwrap();
+        assert!((p.shear_centre[0] - 10.0).abs() < 1e-12 && p.shear_centre[1] == 0.0, "{:?}", p.shear_centre);
+        assert!(p.warping_constant.abs() < 1e-12, "{}", p.warping_constant);
+    }
 }
