@@ -46,8 +46,8 @@ const NOISE: f64 = 1e-15;
 /// - a branch's damping ratio `zeta = -mu / |lambda|`: 1 (absolute);
 /// - a branch's decrement `delta = -2 pi mu / omega`: `2 pi |lambda| / omega = 2 pi / sqrt(1 - zeta^2)`;
 /// - a branch's frequency `omega / 2 pi` [Hz]: `|lambda| / 2 pi = f / sqrt(1 - zeta^2)`;
-///   with `zeta` the recorded damping ratio at that speed.
-/// The flutter mode's shape is the eigenvector, normalised: an amplitude's error is relative to
+///
+/// with `zeta` the recorded damping ratio at that speed. The flutter mode's shape is the eigenvector, normalised: an amplitude's error is relative to
 /// the largest amplitude of its array, a phase's (rad) is that over its own amplitude.
 fn scale(object: &serde_json::Map<String, Value>, key: &str, index: usize) -> Option<f64> {
     let at = |k: &str| object.get(k).and_then(|v| v.get(index)).and_then(Value::as_f64);
