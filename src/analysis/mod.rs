@@ -285,19 +285,33 @@ fn structure(model: &Model, count: usize) -> Result<Structure> {
 ///
 /// A cross-section's reference axis passes through the node `loaded_line` names, default the
 /// top-surface node nearest mid-width ([`crate::structure::section::Layout::reference_node`]); its
-/// fit runs over the plates' contour ([`SectionKinematics::folded`]).
-pub fn section_kinematics(model: &Model, deck: &DeckModel) -> SectionKinematics {
+/// fit runs over the plates' contour ([`SectionKinematics::folded`]). A `loaded_line` that names
+/// no nodal line is an error (the validation refuses it first).
+pub fn section_kinematics(model: &Model, deck: &DeckModel) -> Result<SectionKinematics> {
     if !deck.layout.flat {
-        return SectionKinematics::folded(&deck.layout, deck.layout.lines[loaded_node(model, &deck.layout)]);
+        return Ok(SectionKinematics::folded(&deck.layout, deck.layout.lines[loaded_node(model, &deck.layout)?]));
     }
-    let axis = model.loaded_line.and_then(|l| deck.nodal_lines.get(l).copied()).unwrap_or(0.5 * deck.deck.width);
-    SectionKinematics::flat(&deck.nodal_lines, axis)
+    let axis = match model.loaded_line {
+        None => 0.5 * deck.deck.width,
+        Some(l) => *deck.nodal_lines.get(l).ok_or_else(|| no_line(l, deck.nodal_lines.len()))?,
+    };
+    Ok(SectionKinematics::flat(&deck.nodal_lines, axis))
 }
 
 /// The section node of a cross-section's reference axis: `loaded_line`, or the default
-/// [`crate::structure::section::Layout::reference_node`].
-pub fn loaded_node(model: &Model, layout: &crate::structure::section::Layout) -> usize {
-    model.loaded_line.filter(|&l| l < layout.nodes).unwrap_or_else(|| layout.reference_node())
+/// [`crate::structure::section::Layout::reference_node`]; an error when `loaded_line` names no
+/// node of `layout`.
+pub fn loaded_node(model: &Model, layout: &crate::structure::section::Layout) -> Result<usize> {
+    match model.loaded_line {
+        None => Ok(layout.reference_node()),
+        Some(l) if l < layout.nodes => Ok(l),
+        Some(l) => Err(no_line(l, layout.nodes)),
+    }
+}
+
+/// `loaded_line = l` beyond the `lines` nodal lines (or section nodes) there are.
+fn no_line(l: usize, lines: usize) -> Error {
+    Error::field("loaded_line", l, format!("must name a nodal line: 0 to {}", lines.saturating_sub(1)))
 }
 
 /// Natural modes of the model (deck or section).
@@ -316,7 +330,7 @@ pub fn modes(model: &Model) -> Result<ModesResult> {
         .iter()
         .map(|m| NumberedShape { number: m.number, shape: modal::mode_shape(&s.deck, &m.vector, SHAPE_SAMPLES) })
         .collect();
-    let section_properties = (!s.deck.layout.flat).then(|| s.deck.properties());
+    let section_properties = (!s.deck.layout.flat).then(|| s.deck.properties()).transpose()?;
     let legs = s.bridge.as_ref().map(|b| bridge::leg_shapes(b, &s.modes)).unwrap_or_default();
     Ok(ModesResult { unknowns: unknowns(&s.deck, s.bridge.as_ref()), modes: s.modes, shapes, section_properties, legs })
 }
@@ -663,14 +677,17 @@ fn run_with(model: &Model, progress: &mut dyn FnMut(f64) -> bool) -> Result<(Run
 /// Structural damping of the followed modes `used` in modal coordinates (mass-normalised modes,
 /// so the damping matrix is diagonal): `2 zeta omega_i` (modal, the default), or with
 /// `analysis.damping = "rayleigh"` `a + b omega_i^2` for Rayleigh's `C_s = a M + b K` fitted to
-/// the ratio zeta at the first symmetric heave and torsion of `modes` (Eq. 21-22, as full-mode).
-pub fn modal_damping(model: &Model, modes: &[Mode], used: &[&Mode]) -> Vec<f64> {
+/// the ratio zeta at the first symmetric heave and torsion of `modes` (Eq. 21-22, as full-mode,
+/// with its fallback anchors); when those anchors coincide (every followed mode at one
+/// frequency), the modal `2 zeta omega_i`, the ratio zeta at each mode (the run warns).
+pub fn modal_damping(model: &Model, modes: &[Mode], used: &[&Mode]) -> Result<Vec<f64>> {
+    let modal = || used.iter().map(|m| 2.0 * model.damping_ratio * m.angular_frequency).collect();
     match model.analysis.damping {
-        Some(crate::model::Damping::Rayleigh) => {
-            let (a, b) = run_rayleigh(model.damping_ratio, modes, used);
-            used.iter().map(|m| a + b * m.angular_frequency.powi(2)).collect()
+        Some(crate::model::Damping::Rayleigh) if !rayleigh_anchors_coincide(modes, used) => {
+            let (a, b) = run_rayleigh(model.damping_ratio, modes, used)?;
+            Ok(used.iter().map(|m| a + b * m.angular_frequency.powi(2)).collect())
         }
-        _ => used.iter().map(|m| 2.0 * model.damping_ratio * m.angular_frequency).collect(),
+        _ => Ok(modal()),
     }
 }
 
@@ -690,7 +707,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let psi = DMatrix::from_columns(&used.iter().map(|m| m.vector.clone()).collect::<Vec<_>>());
     let load = SectionLoad::new(deck, kinematics, model.aero_load);
     let forces = Forces::new(model, deck_reference(kinematics, width))?;
-    let modal = ModalSystem::new(forces.clone(), width, &used, modal_damping(model, modes, &used), &psi, &load);
+    let modal = ModalSystem::new(forces.clone(), width, &used, modal_damping(model, modes, &used)?, &psi, &load);
     let mut fallback = None;
     let divergence = match model.analysis.method {
         Method::MultiMode => modal.divergence_speed()?,
@@ -709,15 +726,23 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let sweep = match model.analysis.method {
         Method::MultiMode => flutter::sweep(&modal, &modal_starts(&used), speeds, progress),
         Method::FullMode => {
-            let rayleigh = run_rayleigh(model.damping_ratio, modes, &used);
+            let rayleigh = run_rayleigh(model.damping_ratio, modes, &used)?;
             let full = FullSystem::new(forces, deck, &load, rayleigh);
             let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
             flutter::sweep(&full, &starts, speeds, progress)
         }
     };
     let mut warnings = chosen_warnings.clone();
+    if !deck.layout.flat && crate::structure::section::properties::walls_on_one_line(&deck.layout) {
+        warnings.push(
+            "deck.cross_section: all walls lie on one line, where thin-walled theory leaves the shear centre undetermined \
+             along it: section_properties.shear_centre is the centre of the plates' own bending stiffness b t^3 \
+             (mid-width for one thickness), on the line"
+                .to_string(),
+        );
+    }
     if model.analysis.method == Method::FullMode || model.analysis.damping == Some(crate::model::Damping::Rayleigh) {
-        warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used));
+        warnings.extend(rayleigh_warning(model.damping_ratio, modes, &used, model.analysis.method == Method::MultiMode));
     }
     warnings.extend(fallback);
     warnings.extend(sweep.warnings.iter().cloned());
@@ -736,14 +761,14 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         (mode, scaled)
     });
     let (flutter_mode, flutter_vector) = flutter_mode.unzip();
-    let estimates = deck_estimates(model, deck, modes);
+    let estimates = deck_estimates(model, deck, modes)?;
     let result = RunResult {
         unknowns: unknowns(deck, bridge.as_ref()),
         flutter: flutter_result(&sweep, divergence, flutter_mode, width),
         modes: modes.clone(),
         estimates,
         warnings,
-        section_properties: (!deck.layout.flat).then(|| deck.properties()),
+        section_properties: (!deck.layout.flat).then(|| deck.properties()).transpose()?,
     };
     Ok((result, DeckSetup { flutter_vector, ..setup }))
 }
@@ -767,27 +792,27 @@ fn deck_flutter_mode(deck: &DeckModel, load: &SectionLoad, physical: &DVector<Co
 /// Selberg, Rocard and van der Put from the first symmetric heave and torsion modes and the deck's mass
 /// and polar inertia per unit length: a flat plate's m = rho t B and I = rho t B^3 / 12 (about
 /// mid-width), a cross-section's from its strips and line masses (about its mass centre).
-fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> EstimatesResult {
-    let Some(deck) = &model.deck else { return EstimatesResult::none("the model has no deck") };
+fn deck_estimates(model: &Model, built: &DeckModel, modes: &[Mode]) -> Result<EstimatesResult> {
+    let Some(deck) = &model.deck else { return Ok(EstimatesResult::none("the model has no deck")) };
     let (Some(h), Some(t)) = (first_of(modes, ModeKind::Heave), first_of(modes, ModeKind::Torsion)) else {
         let (h, t) = (first_of(modes, ModeKind::Heave).is_some(), first_of(modes, ModeKind::Torsion).is_some());
-        return EstimatesResult::none(&missing_modes(h, t, modes.len()));
+        return Ok(EstimatesResult::none(&missing_modes(h, t, modes.len())));
     };
     let (mass, mass_moment) = if deck.cross_section.is_none() {
         let mass = deck.density * deck.thickness * deck.width;
         (mass, mass * deck.width * deck.width / 12.0)
     } else {
-        let p = built.properties();
+        let p = built.properties()?;
         (p.mass, p.mass_moment)
     };
-    estimates(&crate::aero::estimates::SectionProperties {
+    Ok(estimates(&crate::aero::estimates::SectionProperties {
         width: built.width(),
         mass,
         mass_moment,
         heave_frequency_hz: h.frequency_hz,
         torsion_frequency_hz: t.frequency_hz,
         air_density: model.air_density,
-    })
+    }))
 }
 
 /// The three estimates; `null` where a formula does not apply (e.g. f_h >= f_t), with the
@@ -867,7 +892,7 @@ pub fn deck_setup(model: &Model) -> Result<DeckSetup> {
     let s = structure(model, needed)?;
     let chosen = chosen_modes(model, &s.modes)?;
     let warnings = chosen_mode_warnings(model, &s.modes);
-    let kinematics = section_kinematics(model, &s.deck);
+    let kinematics = section_kinematics(model, &s.deck)?;
     Ok(DeckSetup { deck: s.deck, modes: s.modes, chosen, kinematics, warnings, bridge: s.bridge, flutter_vector: None })
 }
 
