@@ -110,4 +110,8 @@ impl Aeroelastic for ModalSystem<'_> {
         }
         Ok(Matrices { mass: DMatrix::identity(n, n), damping, stiffness })
     }
+    /// `M = I` on mass-normalised modes (no aerodynamic forces evaluated).
+    fn mass_product(&self, x: &DVector<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
+        Ok(x.clone())
+    }
 }

@@ -91,6 +91,10 @@ impl Aeroelastic for SectionSystem<'_> {
         let (ka, ca) = self.aero(wind_speed, k)?;
         Ok(Matrices { mass: self.mass.clone(), damping: &self.damping - ca, stiffness: &self.stiffness - ka })
     }
+    /// The section's structural mass matrix (no aerodynamic forces evaluated).
+    fn mass_product(&self, x: &DVector<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
+        Ok(self.mass.map(|m| Complex::new(m, 0.0)) * x)
+    }
 }
 
 /// The reference axis of a section: its elastic axis, `section.elastic_axis` half-widths behind

@@ -7,12 +7,19 @@
 //! seen; but not across a stretch where the branch was non-oscillatory (real roots, no decrement
 //! to interpolate): a branch that comes back from one already unstable became so while not
 //! followed (through a real root, i.e. static divergence, or through a crossing of a stretch
-//! where it oscillated again unseen), and a warning says so. Each solve of the refinement must stay on the branch (mass-weighted MAC of at least
+//! where it oscillated again unseen). Such a branch, and one already unstable where it is first
+//! converged (the first wind speed, or after points that failed), is a critical candidate at the
+//! wind speed where it is found unstable: U_F is at most there ([`CriticalSource::UpperBound`],
+//! and a warning), and the lowest candidate of all branches wins.
+//!
+//! Each solve of the refinement must stay on the branch (mass-weighted MAC of at least
 //! [`CONTINUITY_MAC`] with the bracket end it starts from); where one fails, the crossing is the
 //! zero of the decrement interpolated linearly between the converged ends of the bracket reached
-//! so far, with the eigenvalue interpolated linearly there ([`CriticalSource::Interpolated`],
-//! and a warning). The frequency at U_F is that of the point converged at U_F, or (if that one
-//! solve fails) interpolated between the two ends of the final bracket, never an end's own.
+//! so far (their own decrements `delta_a`, `delta_b`: `U_F = U_a - delta_a (U_b - U_a) /
+//! (delta_b - delta_a)`), with the eigenvalue interpolated linearly there
+//! ([`CriticalSource::Interpolated`], and a warning). The frequency at U_F is that of the point
+//! converged at U_F; if that one solve fails, it is interpolated between the two ends of the
+//! final bracket, never an end's own, and the result is marked interpolated with a warning.
 
 use super::point::*;
 use super::sweep::*;
@@ -29,9 +36,39 @@ pub(super) fn find_critical(
     shifts: &mut [Shift],
 ) -> Option<Critical> {
     let mut best: Option<Critical> = None;
+    let consider = |best: &mut Option<Critical>, candidate: Critical| {
+        if best.as_ref().is_none_or(|c| candidate.wind_speed < c.wind_speed) {
+            *best = Some(candidate);
+        }
+    };
     for (bi, b) in branches.iter().enumerate() {
         let converged: Vec<(usize, &Point)> =
             b.points.iter().enumerate().filter_map(|(k, p)| p.as_ref().map(|p| (k, p))).collect();
+        // A branch already unstable where it is first seen crossed zero below: U_F is at most there.
+        if let Some(&(k0, p0)) = converged.first() {
+            if p0.log_decrement() <= 0.0 {
+                let u0 = speeds[k0];
+                warnings.push(if k0 == 0 {
+                    format!(
+                        "branch of mode {} is already unstable at the first wind speed U = {u0} m/s (decrement {:.4}): \
+                         flutter lies at or below the range's start; U_F <= {u0} m/s is reported \
+                         (critical_source = \"upper_bound\"); lower wind_speed.from to find it",
+                        b.mode,
+                        p0.log_decrement()
+                    )
+                } else {
+                    format!(
+                        "branch of mode {}: its first converged point, at U = {u0} m/s, is already unstable (decrement \
+                         {:.4}): it crossed zero below, where it had no converged point; U_F <= {u0} m/s is reported \
+                         (critical_source = \"upper_bound\")",
+                        b.mode,
+                        p0.log_decrement()
+                    )
+                });
+                consider(&mut best, upper_bound(bi, u0, p0));
+                continue;
+            }
+        }
         for pair in converged.windows(2) {
             let ((ka, pa), (kb, pb)) = (pair[0], pair[1]);
             if !(pa.log_decrement() > 0.0 && pb.log_decrement() <= 0.0) {
@@ -44,13 +81,15 @@ pub(super) fn find_critical(
             if non_oscillatory[bi].contains(&ua) {
                 warnings.push(format!(
                     "branch of mode {}: non-oscillatory after U = {ua} m/s, it is found again at U = {ub} m/s already \
-                     unstable (decrement {:.4}); with no decrement in between, no flutter crossing is taken across that \
-                     stretch: it became unstable there while not followed, through a real root (static divergence, see \
-                     divergence_wind_speed) or a crossing not seen, which U_F does not include",
+                     unstable (decrement {:.4}); with no decrement in between, no crossing can be refined across that \
+                     stretch: it became unstable there while not followed (through a real root, static divergence, see \
+                     divergence_wind_speed, or a crossing not seen); U_F <= {ub} m/s is reported \
+                     (critical_source = \"upper_bound\")",
                     b.mode,
                     pb.log_decrement()
                 ));
-                continue;
+                consider(&mut best, upper_bound(bi, ub, pb));
+                break;
             }
             if kb > ka + 1 {
                 warnings.push(format!(
@@ -61,28 +100,41 @@ pub(super) fn find_critical(
                 ));
             }
             let crossing = refine(system, ua, pa, ub, pb, &mut shifts[bi]);
-            if let Some((at, reason)) = &crossing.failed {
-                warnings.push(format!(
+            match &crossing.failed {
+                Some(Failed::Refinement(at, reason)) => warnings.push(format!(
                     "branch of mode {}: the decrement changes sign between U = {ua} and {ub} m/s, but the refinement \
                      failed at U = {at:.4} m/s ({reason}); U_F = {:.3} m/s and its frequency are interpolated linearly \
                      between the converged points {:.4} and {:.4} m/s (approximate: critical_source = \"interpolated\")",
                     b.mode, crossing.wind_speed, crossing.bracket.0, crossing.bracket.1
-                ));
+                )),
+                Some(Failed::AtCritical(reason)) => warnings.push(format!(
+                    "branch of mode {}: U_F = {:.4} m/s is refined (bracket {:.6} to {:.6} m/s), but the solve at U_F \
+                     itself failed ({reason}); its frequency and eigenvalue are interpolated linearly between the \
+                     bracket's ends (approximate: critical_source = \"interpolated\")",
+                    b.mode, crossing.wind_speed, crossing.bracket.0, crossing.bracket.1
+                )),
+                None => {}
             }
-            if best.as_ref().is_none_or(|c| crossing.wind_speed < c.wind_speed) {
-                let source = if crossing.failed.is_some() { CriticalSource::Interpolated } else { CriticalSource::Refined };
-                best = Some(Critical {
-                    wind_speed: crossing.wind_speed,
-                    branch: bi,
-                    point: crossing.point,
-                    refinement: crossing.tried,
-                    source,
-                });
-            }
+            let source = if crossing.failed.is_some() { CriticalSource::Interpolated } else { CriticalSource::Refined };
+            let (wind_speed, point, refinement) = (crossing.wind_speed, crossing.point, crossing.tried);
+            consider(&mut best, Critical { wind_speed, branch: bi, point, refinement, source });
             break;
         }
     }
     best
+}
+
+/// The critical candidate of branch `bi` found unstable at `u` with point `p`: U_F <= u.
+fn upper_bound(bi: usize, u: f64, p: &Point) -> Critical {
+    Critical { wind_speed: u, branch: bi, point: p.clone(), refinement: Vec::new(), source: CriticalSource::UpperBound }
+}
+
+/// Which solve of a refinement failed, and why.
+enum Failed {
+    /// A solve of the regula falsi, at this wind speed [m/s].
+    Refinement(f64, String),
+    /// The one solve at the refined U_F.
+    AtCritical(String),
 }
 
 /// What [`refine`] found.
@@ -95,8 +147,8 @@ struct Crossing {
     tried: Vec<f64>,
     /// The final bracket [m/s].
     bracket: (f64, f64),
-    /// Where and why a refinement solve failed, if one did.
-    failed: Option<(f64, String)>,
+    /// Which solve failed and why, if one did.
+    failed: Option<Failed>,
 }
 
 /// Illinois regula falsi on delta(U) between a bracketing pair of converged points; stops at
@@ -123,7 +175,7 @@ fn refine(system: &dyn Aeroelastic, ua: f64, pa: &Point, ub: f64, pb: &Point, sh
         let pc = match on_branch(system, c, guess, from, shift) {
             Ok(p) => p,
             Err(reason) => {
-                failed = Some((c, reason));
+                failed = Some(Failed::Refinement(c, reason));
                 break;
             }
         };
@@ -146,8 +198,10 @@ fn refine(system: &dyn Aeroelastic, ua: f64, pa: &Point, ub: f64, pb: &Point, sh
             side = 1;
         }
     }
-    // The zero of the decrement interpolated linearly in the bracket (Illinois' weighted ends).
-    let u = if (fb - fa).abs() > 0.0 { a - fa * (b - a) / (fb - fa) } else { 0.5 * (a + b) };
+    // The zero of the decrement interpolated linearly between the bracket's converged ends (their
+    // own decrements, not Illinois' halved weights).
+    let (da, db) = (sa.log_decrement(), sb.log_decrement());
+    let u = if (db - da).abs() > 0.0 { a - da * (b - a) / (db - da) } else { 0.5 * (a + b) };
     let t = (u - a) / (b - a);
     let interpolated = Point {
         eigenvalue: sa.eigenvalue * (1.0 - t) + sb.eigenvalue * t,
@@ -157,7 +211,13 @@ fn refine(system: &dyn Aeroelastic, ua: f64, pa: &Point, ub: f64, pb: &Point, sh
     let point = if failed.is_some() {
         interpolated
     } else {
-        on_branch(system, u, sb.eigenvalue, &sb.vector, shift).unwrap_or(interpolated)
+        match on_branch(system, u, sb.eigenvalue, &sb.vector, shift) {
+            Ok(p) => p,
+            Err(reason) => {
+                failed = Some(Failed::AtCritical(reason));
+                interpolated
+            }
+        }
     };
     Crossing { wind_speed: u, point, tried, bracket: (a, b), failed }
 }

@@ -55,7 +55,11 @@
 //! Flutter: the lowest `U` with `delta = 0` on some branch, refined by the Illinois variant of
 //! regula falsi between the two converged points of the branch that bracket the sign change
 //! (across wind speeds without a converged point, if need be); where the refinement fails, the
-//! crossing interpolated linearly between them, marked as such ([`CriticalSource`]).
+//! crossing interpolated linearly between them, marked as such ([`CriticalSource`]). A branch
+//! found already unstable with no stable point of its own just before it (at the first wind
+//! speed, or after a stretch without a frequency) bounds U_F from above there
+//! ([`CriticalSource::UpperBound`]), so that the lowest speed at which any branch is unstable
+//! is never passed over.
 
 pub mod critical;
 pub mod divergence;
@@ -163,7 +167,8 @@ pub trait Aeroelastic {
         Ok([(c - &products[1]) * scale, (k - &products[2]) * scale])
     }
     /// `M x`, for the mass-weighted MAC ([`mac`]). Default: `M` of [`Aeroelastic::matrices`] at
-    /// `U = 1` m/s, `K = 1` (the mass matrix depends on neither).
+    /// `U = 1` m/s, `K = 1` (the mass matrix depends on neither); the engine's systems override
+    /// it with their own `M`, without evaluating the aerodynamic forces.
     fn mass_product(&self, x: &DVector<Complex<f64>>) -> crate::Result<DVector<Complex<f64>>> {
         let [mx, _, _] = DensePencil(self.matrices(1.0, 1.0)?).products(x);
         Ok(mx)

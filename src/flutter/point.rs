@@ -187,9 +187,9 @@ pub fn solve_point_with(
             refactor = true;
             continue;
         };
-        z = vector;
         let change = (next - lambda).norm() / next.norm();
-        lambda = if next.im < 0.0 { next.conj() } else { next };
+        // The pencil is real: the conjugate of an eigenpair (lambda, z) is (conj lambda, conj z).
+        (lambda, z) = if next.im < 0.0 { (next.conj(), vector.map(|c| c.conj())) } else { (next, vector) };
         if !change.is_finite() {
             return Err(PointFailure::NonFinite("the eigenvalue update"));
         }
@@ -377,7 +377,12 @@ pub(super) fn aligned(a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> D
 pub fn mac(system: &dyn Aeroelastic, a: &DVector<Complex<f64>>, b: &DVector<Complex<f64>>) -> crate::Result<f64> {
     let (ma, mb) = (system.mass_product(a)?, system.mass_product(b)?);
     let ab = a.dotc(&mb).norm_sqr();
-    let d = a.dotc(&ma).re * b.dotc(&mb).re;
-    // No positive mass norm or a non-finite product: no correlation can be shown (0, never 1).
-    Ok(if d > 0.0 && ab.is_finite() { (ab / d).min(1.0) } else { 0.0 })
+    let (na, nb) = (a.dotc(&ma).re, b.dotc(&mb).re);
+    if !(na > 0.0 && nb > 0.0 && na.is_finite() && nb.is_finite() && ab.is_finite()) {
+        return Err(crate::Error::numerical(
+            "mass-weighted MAC",
+            format!("the mass norms x^H M x of the two vectors are {na:e} and {nb:e} (|a^H M b|^2 = {ab:e}): not positive and finite"),
+        ));
+    }
+    Ok((ab / (na * nb)).min(1.0))
 }

@@ -46,14 +46,17 @@ pub struct Critical {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CriticalSource {
-    /// Regula falsi to [`SPEED_TOLERANCE`], the point converged at U_f (or, if that one solve
-    /// failed, interpolated between the two converged ends of the final bracket, at most
-    /// [`SPEED_TOLERANCE`] apart).
+    /// Regula falsi to [`SPEED_TOLERANCE`], the point converged at U_f.
     Refined,
-    /// Approximate: a solve of the refinement failed, so U_f is the zero of the decrement
-    /// interpolated linearly between the converged points of the last bracket, and the
-    /// eigenvalue (frequency) is interpolated linearly there.
+    /// Approximate: a solve of the refinement (or the one at U_f itself) failed, so U_f is the
+    /// zero of the decrement interpolated linearly between the converged points of the last
+    /// bracket, and the eigenvalue (frequency) is interpolated linearly there.
     Interpolated,
+    /// A bound: U_f is at most this wind speed. The branch was found already unstable (decrement
+    /// at most zero) with no stable converged point of its own just before to bracket a crossing:
+    /// at the first wind speed, at its first converged point, or where it was found again after a
+    /// non-oscillatory stretch. The point is its converged point there (its decrement is not zero).
+    UpperBound,
 }
 
 /// Result of a sweep.
@@ -98,15 +101,54 @@ struct Track {
     uncertain: Vec<f64>,
     /// Each time the branch lost its root.
     losses: Vec<Loss>,
+    /// When the latest point follows wind speeds without a point of the branch: where it resumed
+    /// from (see [`Resumption`]); `None` while the branch is followed continuously.
+    resumption: Option<Resumption>,
     shift: Shift,
 }
 
+/// How a branch's latest point resumed it after wind speeds without a point.
+struct Resumption {
+    /// The wind speed of the point it resumed from [m/s] (NaN: its natural mode, no point yet).
+    since: f64,
+    /// That point (its last own point, or its natural mode).
+    from: Point,
+    /// The mass-weighted MAC of the resumed point with `from`, or why it could not be computed.
+    mac: Result<f64, String>,
+}
+
+/// How well a branch's latest point continues it, for [`resolve_merges`]: any continuous point
+/// ranks above any resumed one; within a kind, the higher MAC with its own previous point (or the
+/// point it resumed from) ranks higher, and without a MAC the two cannot be told apart.
+#[derive(Clone, Copy, Debug)]
+enum Continuity {
+    /// Continued from its point at the wind speed before; its MAC with it, if known.
+    Continuous(Option<f64>),
+    /// Resumed after wind speeds without a point; its MAC with the point it resumed from.
+    Resumed(Option<f64>),
+}
+
+impl Continuity {
+    /// Whether `self` ranks below `other` (`None`: they cannot be told apart).
+    fn below(self, other: Continuity) -> Option<bool> {
+        use Continuity::*;
+        match (self, other) {
+            (Resumed(_), Continuous(_)) => Some(true),
+            (Continuous(_), Resumed(_)) => Some(false),
+            (Continuous(Some(x)), Continuous(Some(y))) | (Resumed(Some(x)), Resumed(Some(y))) if x != y => Some(x < y),
+            _ => None,
+        }
+    }
+}
+
 /// One loss of a branch's root: after its own point at `since` [m/s] (NaN: it never had one), for
-/// `reason`, and the wind speed where it was found again, if it was.
+/// `reason`, the wind speed where it was found again, if it was, and the latest seek that did not
+/// find it (wind speed, why).
 struct Loss {
     since: f64,
     reason: LossReason,
     found: Option<f64>,
+    missed: Option<(f64, String)>,
 }
 
 /// Why a branch lost its root.
@@ -125,6 +167,7 @@ impl Track {
             failures: Vec::new(),
             uncertain: Vec::new(),
             losses: Vec::new(),
+            resumption: None,
             shift: Shift::default(),
         }
     }
@@ -158,6 +201,14 @@ impl Track {
                 if unsure {
                     self.uncertain.push(u);
                 }
+                self.resumption = resumed.then(|| {
+                    let (since, from) = match &self.state {
+                        State::Tracking { wind_speed, point, .. } => (*wind_speed, point.clone()),
+                        _ => (f64::NAN, natural_point(start)),
+                    };
+                    let mac = mac(system, &point.vector, &from.vector).map_err(|e| e.to_string());
+                    Resumption { since, from, mac }
+                });
                 let previous = match &self.state {
                     // The two points before this one, oldest first.
                     State::Tracking { wind_speed, point, previous } => {
@@ -176,12 +227,7 @@ impl Track {
                     // divergent) here and has no frequency or decrement; it is sought again at
                     // the next wind speeds, from its last own point (its natural mode if none).
                     if matches!(self.state, State::Fresh) {
-                        let point = Point {
-                            eigenvalue: Complex::new(0.0, start.angular_frequency.max(f64::MIN_POSITIVE)),
-                            vector: start.vector.map(|v| Complex::new(v, 0.0)),
-                            iterations: 0,
-                        };
-                        self.state = State::Tracking { wind_speed: f64::NAN, point, previous: Vec::new() };
+                        self.state = State::Tracking { wind_speed: f64::NAN, point: natural_point(start), previous: Vec::new() };
                     }
                     self.lose_current(LossReason::NonOscillatory(u));
                 }
@@ -195,44 +241,71 @@ impl Track {
     /// it, accepted when the root found has a frequency and a mass-weighted MAC of at least
     /// [`CONTINUITY_MAC`] with `last`. The found point is a resumption after a gap, so it ranks
     /// below any continuous branch in [`resolve_merges`] and never takes another branch's root.
+    /// A seek that finds nothing records why, for the branch's warning.
     fn seek(&mut self, system: &dyn Aeroelastic, since: f64, last: Point, u: f64) {
         let found = solve_point_with(system, u, last.eigenvalue, &last.vector, &mut self.shift)
-            .ok()
-            .filter(|p| mac(system, &p.vector, &last.vector).is_ok_and(|m| m >= CONTINUITY_MAC));
-        let Some(point) = found else {
-            self.branch.points.push(None);
-            return;
+            .map_err(|f| f.reason())
+            .and_then(|p| {
+                let m = mac(system, &p.vector, &last.vector).map_err(|e| e.to_string())?;
+                if m < CONTINUITY_MAC {
+                    return Err(format!(
+                        "the root found there has a mass-weighted MAC of {m:.3} with its last own point, below {CONTINUITY_MAC}"
+                    ));
+                }
+                Ok((p, m))
+            });
+        let (point, m) = match found {
+            Ok(found) => found,
+            Err(reason) => {
+                if let Some(loss) = self.losses.last_mut() {
+                    loss.missed = Some((u, reason));
+                }
+                self.branch.points.push(None);
+                return;
+            }
         };
         if let Some(loss) = self.losses.last_mut() {
             loss.found = Some(u);
         }
+        self.resumption = Some(Resumption { since, from: last.clone(), mac: Ok(m) });
         let previous = if since.is_finite() { vec![(since, last)] } else { Vec::new() };
         self.state = State::Tracking { wind_speed: u, point: point.clone(), previous };
         self.branch.points.push(Some(point));
     }
 
-    /// How well the latest point continues the one before it: its MAC with it, less 1 when the
-    /// branch resumed after a gap (so that any continuous branch ranks above it); `None` without
-    /// two points.
-    fn continuity(&self, system: &dyn Aeroelastic) -> Option<f64> {
+    /// How well the latest point continues the branch ([`Continuity`]); `None` without a point.
+    fn continuity(&self, system: &dyn Aeroelastic) -> Option<Continuity> {
         let State::Tracking { point, previous, .. } = &self.state else { return None };
-        let (_, before) = previous.last()?;
-        let resumed = matches!(self.branch.points.iter().rev().nth(1), Some(None));
-        let m = mac(system, &point.vector, &before.vector).ok()?;
-        Some(if resumed { m - 1.0 } else { m })
+        if let Some(r) = &self.resumption {
+            return Some(Continuity::Resumed(r.mac.as_ref().ok().copied()));
+        }
+        let m = previous.last().and_then(|(_, before)| mac(system, &point.vector, &before.vector).ok());
+        Some(Continuity::Continuous(m))
     }
 
     /// Drop the latest point, at `u` (it is another branch's root): the branch has lost its root
-    /// after the point before (or, if it was just found again at `u`, is still lost).
+    /// after the point before, or after the point it resumed from (if it was just found again at
+    /// `u`, it is still lost, and that seek missed for `reason`).
     fn lose_last(&mut self, u: f64, reason: LossReason) {
-        let State::Tracking { previous, .. } = &self.state else { return };
-        let Some((since, before)) = previous.last().cloned() else { return };
+        let (since, before) = match (self.resumption.take(), &self.state) {
+            (Some(r), _) => (r.since, r.from),
+            (None, State::Tracking { previous, .. }) => match previous.last() {
+                Some(last) => last.clone(),
+                None => return,
+            },
+            (None, _) => return,
+        };
         self.branch.points.pop();
         self.branch.points.push(None);
         self.state = State::Lost { wind_speed: since, point: before };
         match self.losses.last_mut() {
-            Some(loss) if loss.found == Some(u) => loss.found = None,
-            _ => self.losses.push(Loss { since, reason, found: None }),
+            Some(loss) if loss.found == Some(u) => {
+                loss.found = None;
+                if let LossReason::Jumped(why) = reason {
+                    loss.missed = Some((u, why));
+                }
+            }
+            _ => self.losses.push(Loss { since, reason, found: None, missed: None }),
         }
     }
 
@@ -245,8 +318,9 @@ impl Track {
     fn lose_current(&mut self, reason: LossReason) {
         let State::Tracking { wind_speed, point, .. } = &self.state else { return };
         let (since, point) = (*wind_speed, point.clone());
+        self.resumption = None;
         self.state = State::Lost { wind_speed: since, point };
-        self.losses.push(Loss { since, reason, found: None });
+        self.losses.push(Loss { since, reason, found: None, missed: None });
     }
 
     /// What went wrong on this branch, in words: where it turned non-oscillatory, where it had no
@@ -259,13 +333,21 @@ impl Track {
                 Some(f) => format!(
                     "it is found again at U = {f:.3} m/s (mass-weighted MAC with its last own point at least {CONTINUITY_MAC})"
                 ),
-                None => "it was sought at every later wind speed and not found again".into(),
+                None => match &loss.missed {
+                    Some((u, why)) => format!(
+                        "it was sought at every later wind speed and not found again (the last seek, at U = {u:.3} m/s: {why})"
+                    ),
+                    None => "it was sought at every later wind speed and not found again".into(),
+                },
             };
             out.push(match &loss.reason {
                 LossReason::NonOscillatory(u) => format!(
                     "branch of mode {mode} becomes non-oscillatory (overdamped or divergent) at U = {u:.3} m/s, with no \
                      frequency or decrement there; {again}"
                 ),
+                LossReason::Jumped(reason) if loss.since.is_nan() => {
+                    format!("branch of mode {mode} has no point of its own: {reason}; {again}")
+                }
                 LossReason::Jumped(reason) if loss.found.is_none() => {
                     format!("branch of mode {mode} ends after U = {:.3} m/s: {reason}; {again}", loss.since)
                 }
@@ -294,6 +376,15 @@ impl Track {
     }
 }
 
+/// The natural mode of a start as a point (no wind speed of its own).
+fn natural_point(start: &BranchStart) -> Point {
+    Point {
+        eigenvalue: Complex::new(0.0, start.angular_frequency.max(f64::MIN_POSITIVE)),
+        vector: start.vector.map(|v| Complex::new(v, 0.0)),
+        iterations: 0,
+    }
+}
+
 /// Relative distance below which two branches' eigenvalues at one wind speed are the same root.
 const SAME_ROOT: f64 = 1e-6;
 
@@ -313,8 +404,7 @@ fn resolve_merges(system: &dyn Aeroelastic, tracks: &mut [Track], u: f64, merged
             }
             let (ca, cb) = (tracks[a].continuity(system), tracks[b].continuity(system));
             let jumper = match (ca, cb) {
-                (Some(x), Some(y)) if x < y => Some((a, b)),
-                (Some(x), Some(y)) if y < x => Some((b, a)),
+                (Some(x), Some(y)) => x.below(y).map(|a_below| if a_below { (a, b) } else { (b, a) }),
                 _ => None,
             };
             let Some((j, other)) = jumper else {
@@ -329,21 +419,6 @@ fn resolve_merges(system: &dyn Aeroelastic, tracks: &mut [Track], u: f64, merged
             tracks[j].lose_last(u, LossReason::Jumped(reason));
         }
     }
-}
-
-/// A warning for each branch that is already unstable at the first wind speed.
-fn unstable_at_start(branches: &[Branch], first_speed: f64) -> Vec<String> {
-    branches
-        .iter()
-        .filter(|b| matches!(b.points.first(), Some(Some(p0)) if p0.log_decrement() < 0.0))
-        .map(|b| {
-            format!(
-                "branch of mode {} is already unstable at the first wind speed U = {first_speed} m/s: \
-                 flutter lies below the range; lower wind_speed.from",
-                b.mode
-            )
-        })
-        .collect()
 }
 
 /// Follow every branch from its start over the wind speeds, then find and refine the critical
@@ -379,9 +454,6 @@ pub fn sweep(
     let speeds_done = speeds[..branches.first().map_or(0, |b| b.points.len())].to_vec();
     let critical =
         if cancelled { None } else { find_critical(system, &branches, &non_oscillatory, &speeds_done, &mut warnings, &mut shifts) };
-    if let Some(&first) = speeds_done.first() {
-        warnings.extend(unstable_at_start(&branches, first));
-    }
     let factorisations = shifts.iter().map(|s| s.factorisations).sum();
     let steps = shifts.iter().map(|s| s.steps).sum();
     Sweep { wind_speeds: speeds_done, branches, critical, warnings, cancelled, factorisations, steps }
