@@ -28,7 +28,8 @@ const FLUTTER: [f64; 2] = [21.0, 31.0];
 /// (`flutter::SPEED_TOLERANCE`) and interpolates inside; ten times that.
 const REFINED: f64 = 1e-3;
 /// Relative tolerance of the frequency at a refined U_F: the point converges there to 1e-10;
-/// 1e-6 also covers the 1e-3 m/s of [`REFINED`] times df/dU / f = 0.5 BETA / (1 + BETA U_F).
+/// 1e-5 also covers the 1e-3 m/s of [`REFINED`] times df/dU / f = 0.5 BETA / (1 + BETA U_F)
+/// (4.1e-3 per m/s at 21 m/s, so 4.1e-6).
 const FREQUENCY: f64 = 1e-5;
 /// How closely an interpolated crossing must match the closed-form linear interpolation of the
 /// decrement (and of the eigenvalue) between the converged grid points: the grid points converge
@@ -78,13 +79,19 @@ struct Synthetic {
     poison: Poison,
     /// Wind speeds (a closed interval) where mode 1 is overdamped.
     overdamped: Option<(f64, f64)>,
-    /// Evaluations so far (drives [`Poison::Jitter`]).
+    /// How many evaluations, from the first, have a NaN stiffness wherever they are.
+    nan_calls: u64,
+    /// Evaluations so far (drives [`Poison::Jitter`] and [`Synthetic::nan_calls`]).
     calls: Cell<u64>,
 }
 
 impl Synthetic {
     fn new(poisoned: (f64, f64), poison: Poison, overdamped: Option<(f64, f64)>) -> Synthetic {
-        Synthetic { poisoned, poison, overdamped, calls: Cell::new(0) }
+        Synthetic { poisoned, poison, overdamped, nan_calls: 0, calls: Cell::new(0) }
+    }
+    /// Poisoned at the one wind speed `u` (the open interval between its neighbouring doubles).
+    fn poisoned_at(u: f64) -> Synthetic {
+        Synthetic::new((u.next_down(), u.next_up()), Poison::NonFinite, None)
     }
 }
 
@@ -99,6 +106,7 @@ impl Aeroelastic for Synthetic {
         let n = self.calls.get() + 1;
         self.calls.set(n);
         let factor = match self.poison {
+            _ if n <= self.nan_calls => f64::NAN,
             _ if !(u > self.poisoned.0 && u < self.poisoned.1) => 1.0,
             Poison::NonFinite => f64::NAN,
             Poison::Jitter => 1.0 + 0.2 * (n as f64).sin(),
@@ -109,16 +117,23 @@ impl Aeroelastic for Synthetic {
     }
 }
 
+/// The start of branch `mode` on the natural mode `i` (0 or 1) of the pencil.
+fn start(mode: usize, i: usize) -> BranchStart {
+    BranchStart {
+        mode,
+        shape: format!("mode {}", i + 1),
+        angular_frequency: OMEGA[i],
+        vector: DVector::from_fn(2, |j, _| if i == j { 1.0 } else { 0.0 }),
+    }
+}
+
 fn sweep(system: &Synthetic) -> flutter::Sweep {
-    let starts: Vec<BranchStart> = (0..2)
-        .map(|i| BranchStart {
-            mode: i + 1,
-            shape: format!("mode {}", i + 1),
-            angular_frequency: OMEGA[i],
-            vector: DVector::from_fn(2, |j, _| if i == j { 1.0 } else { 0.0 }),
-        })
-        .collect();
-    flutter::sweep(system, &starts, &flutter::wind_speeds(2.0, 40.0, 2.0), &mut |_| true)
+    sweep_from(system, 2.0)
+}
+
+/// The two modes' branches from `from` to 40 m/s in steps of 2 m/s.
+fn sweep_from(system: &Synthetic, from: f64) -> flutter::Sweep {
+    flutter::sweep(system, &[start(1, 0), start(2, 1)], &flutter::wind_speeds(from, 40.0, 2.0), &mut |_| true)
 }
 
 fn frequency_at_flutter(i: usize) -> f64 {
@@ -226,4 +241,110 @@ fn the_run_json_names_how_the_crossing_was_found() {
     let r = stripflutter::analysis::run(&model, &mut |_| true).unwrap();
     let json = serde_json::to_value(&r).unwrap();
     assert_eq!(json["flutter"]["critical_source"], "refined");
+}
+
+/// Mode 1 is overdamped from 9 to 22.5 m/s, across its crossing at 21 m/s: its branch is found
+/// again at 24 m/s already unstable (closed-form decrement below zero there) and stays so. No
+/// crossing can be refined across the stretch without a decrement, so U_F is bounded by 24 m/s
+/// (`upper_bound`), which is above the closed-form 21 and below mode 2's 31 m/s. The old code
+/// dropped the branch and reported mode 2's refined 31 m/s (unconservative).
+#[test]
+fn a_branch_found_again_unstable_bounds_the_critical_speed() {
+    let s = sweep(&Synthetic::new((0.0, 0.0), Poison::NonFinite, Some((9.0, 22.5))));
+    let i24 = s.wind_speeds.iter().position(|&u| u == 24.0).unwrap();
+    let found = s.branches[0].points[i24].as_ref().expect("mode 1 is found again at 24 m/s");
+    assert!(decrement(0, 24.0) < 0.0 && found.log_decrement() < 0.0);
+    assert!((found.eigenvalue - root(0, 24.0)).norm() < 1e-8 * found.eigenvalue.norm());
+    let c = s.critical.expect("a critical candidate");
+    eprintln!("U_F <= {} on branch {} ({:?}); {:?}", c.wind_speed, c.branch, c.source, s.warnings);
+    assert_eq!((c.branch, c.source, c.wind_speed), (0, CriticalSource::UpperBound, 24.0));
+    assert!(c.wind_speed >= FLUTTER[0] && c.wind_speed < FLUTTER[1]);
+    assert!(
+        s.warnings.iter().any(|w| w.contains("found again at U = 24 m/s already unstable") && w.contains("upper_bound")),
+        "{:?}",
+        s.warnings
+    );
+}
+
+/// From 22 m/s mode 1 is unstable at the first wind speed (U_F,1 = 21 m/s lies below the range):
+/// U_F <= 22 m/s (`upper_bound`), with a warning to lower `wind_speed.from`. The old code gave
+/// only the warning and reported mode 2's crossing at 31 m/s as the critical speed.
+#[test]
+fn a_branch_unstable_at_the_first_speed_bounds_the_critical_speed() {
+    let s = sweep_from(&Synthetic::new((0.0, 0.0), Poison::NonFinite, None), 22.0);
+    let c = s.critical.expect("a critical candidate");
+    assert_eq!((c.branch, c.source, c.wind_speed), (0, CriticalSource::UpperBound, 22.0));
+    assert!((c.point.eigenvalue - root(0, 22.0)).norm() < 1e-8 * c.point.eigenvalue.norm());
+    assert!(s.warnings.iter().any(|w| w.contains("already unstable at the first wind speed U = 22 m/s")), "{:?}", s.warnings);
+}
+
+/// The third solve of the refinement fails (the matrices are NaN at exactly that wind speed, taken
+/// from the clean run's refinement). The first two solves moved the bracket [20, 22] m/s to
+/// [a, b], the same end twice, so Illinois halved the other end's weight: U_F must still be the
+/// zero of the line through the ends' own closed-form decrements, `a - d_a (b - a) / (d_b - d_a)`.
+/// The old code used the halved weight (U_F off by ~1e-5 m/s, far beyond rounding).
+#[test]
+fn a_refinement_failing_after_a_halving_interpolates_the_ends_own_decrements() {
+    let clean = sweep(&Synthetic::new((0.0, 0.0), Poison::NonFinite, None)).critical.unwrap();
+    let tried = &clean.refinement;
+    assert!(tried.len() >= 3, "{tried:?}");
+    let (mut a, mut b) = (20.0, 22.0);
+    for &c in &tried[..2] {
+        if decrement(0, c) > 0.0 {
+            a = c;
+        } else {
+            b = c;
+        }
+    }
+    // The premise: the same end moved twice (so a halving happened).
+    let moved = |c: f64| decrement(0, c) > 0.0;
+    assert_eq!(moved(tried[0]), moved(tried[1]), "{tried:?}");
+    let (da, db) = (decrement(0, a), decrement(0, b));
+    let linear = a - da * (b - a) / (db - da);
+    let s = sweep(&Synthetic::poisoned_at(tried[2]));
+    let c = s.critical.expect("flutters");
+    eprintln!("tried {tried:?}; bracket [{a}, {b}]; U_F = {} against {linear}", c.wind_speed);
+    assert_eq!(c.source, CriticalSource::Interpolated);
+    assert_eq!(c.refinement, tried[..3].to_vec());
+    assert!((c.wind_speed - linear).abs() < INTERPOLATION * linear, "{} against {linear}", c.wind_speed);
+}
+
+/// The one solve at the refined U_F fails (NaN matrices at exactly that wind speed, the clean
+/// run's U_F): U_F stays the refined one, but the frequency is interpolated between the final
+/// bracket's ends, so the result says `interpolated`, with a warning. The old code reported
+/// `refined` with no warning. The interpolated frequency is still the closed form's to
+/// [`FREQUENCY`] (the bracket is 1e-4 m/s wide).
+#[test]
+fn a_failed_solve_at_the_critical_speed_is_marked_interpolated() {
+    let clean = sweep(&Synthetic::new((0.0, 0.0), Poison::NonFinite, None)).critical.unwrap();
+    assert!(!clean.refinement.contains(&clean.wind_speed));
+    let s = sweep(&Synthetic::poisoned_at(clean.wind_speed));
+    let c = s.critical.expect("flutters");
+    eprintln!("U_F = {} ({:?}), f = {}; {:?}", c.wind_speed, c.source, c.point.frequency_hz(), s.warnings);
+    assert_eq!(c.source, CriticalSource::Interpolated);
+    assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);
+    assert!((c.point.frequency_hz() / frequency_at_flutter(0) - 1.0).abs() < FREQUENCY);
+    assert!(s.warnings.iter().any(|w| w.contains("the solve at U_F itself failed")), "{:?}", s.warnings);
+}
+
+/// Two branches start on mode 1 (labels 1 and 2; label 3 is mode 2). The first evaluation is NaN,
+/// so branch 1 has no point at 2 m/s while branch 2 converges there; at 4 m/s branch 1 starts
+/// again from its natural mode and lands on branch 2's root. A branch resumed after a gap ranks
+/// below one followed continuously, so branch 1 loses that root (and every later one: it is
+/// sought again and finds branch 2's root each time); branch 2 flutters at 21 m/s. The old code
+/// could not rank a resumed branch with no earlier point of its own, so both kept the root
+/// ("merged"): a resumption on another branch's root.
+#[test]
+fn a_resumed_branch_never_takes_a_followed_branch_root() {
+    let mut system = Synthetic::new((0.0, 0.0), Poison::NonFinite, None);
+    system.nan_calls = 1;
+    let s = flutter::sweep(&system, &[start(1, 0), start(2, 0), start(3, 1)], &flutter::wind_speeds(2.0, 40.0, 2.0), &mut |_| true);
+    eprintln!("{:?}", s.warnings);
+    assert!(s.branches[0].points.iter().all(Option::is_none), "{:?}", s.branches[0].points);
+    assert!(s.branches[1].points.iter().all(Option::is_some));
+    assert!(!s.warnings.iter().any(|w| w.contains("merged")), "{:?}", s.warnings);
+    assert!(s.warnings.iter().any(|w| w.starts_with("branch of mode 1") && w.contains("root of mode 2's branch")), "{:?}", s.warnings);
+    let c = s.critical.expect("flutters");
+    assert_eq!((c.branch, c.source), (1, CriticalSource::Refined));
+    assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);
 }

@@ -73,3 +73,14 @@ fn the_mac_does_not_depend_on_units() {
     eprintln!("MAC {one} (SI) and {other} (mrad), closed form {closed}");
     assert!((one / closed - 1.0).abs() < 1e-12 && (other / closed - 1.0).abs() < 1e-12);
 }
+
+/// A mass matrix with no positive mass norm (zero, or NaN) gives no MAC: an error naming the
+/// norms, not a correlation of 0 (the old code's stand-in, which read as "another mode").
+#[test]
+fn the_mac_refuses_a_mass_norm_that_is_not_positive() {
+    let (a, b) = (unit([1.0, 0.0]), unit([1.0, 0.5]));
+    for m in [[0.0, 0.0], [f64::NAN, 1.0], [-1.0, -1.0]] {
+        let r = flutter::mac(&diagonal(m, [0.0, 0.0], [1.0, 1.0]), &a, &b);
+        assert!(r.as_ref().is_err_and(|e| e.to_string().contains("mass norms")), "{m:?}: {r:?}");
+    }
+}
