@@ -343,7 +343,11 @@ fn a_resumed_branch_never_takes_a_followed_branch_root() {
     assert!(s.branches[0].points.iter().all(Option::is_none), "{:?}", s.branches[0].points);
     assert!(s.branches[1].points.iter().all(Option::is_some));
     assert!(!s.warnings.iter().any(|w| w.contains("merged")), "{:?}", s.warnings);
-    assert!(s.warnings.iter().any(|w| w.starts_with("branch of mode 1") && w.contains("root of mode 2's branch")), "{:?}", s.warnings);
+    // Its warning says why it lost the root, and why the last seek missed.
+    let lost = |w: &&String| {
+        w.starts_with("branch of mode 1") && w.contains("root of mode 2's branch") && w.contains("the root found there is mode 2's branch's")
+    };
+    assert!(s.warnings.iter().any(|w| lost(&w)), "{:?}", s.warnings);
     let c = s.critical.expect("flutters");
     assert_eq!((c.branch, c.source), (1, CriticalSource::Refined));
     assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);

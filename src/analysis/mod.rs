@@ -139,13 +139,16 @@ pub struct FlutterResult {
     /// Whether the sweep was cancelled before the last wind speed.
     pub cancelled: bool,
     /// The eigenvalue lambda = mu + i omega [1/s] of the critical branch at U_f, as the sweep
-    /// converged it (mu is zero to the refinement tolerance), or as interpolated when
-    /// `critical_source` is `interpolated`.
+    /// converged it (mu is zero to the refinement tolerance), as interpolated when
+    /// `critical_source` is `interpolated`, or at the bound (mu positive) when `upper_bound`.
     pub critical_eigenvalue: Option<ComplexValue>,
-    /// How U_f was found: `refined` (regula falsi to 1e-4 m/s, the point converged at U_f) or
-    /// `interpolated` (approximate: a refinement solve failed, so U_f, f_f and the eigenvalue are
-    /// interpolated linearly between the branch's converged points around the crossing; a
-    /// warning says where and why).
+    /// How U_f was found: `refined` (regula falsi to 1e-4 m/s, the point converged at U_f),
+    /// `interpolated` (approximate: a refinement solve, or the solve at U_f, failed, so f_f and
+    /// the eigenvalue, and U_f unless refined, are interpolated linearly between the branch's
+    /// converged points around the crossing; a warning says where and why) or `upper_bound`
+    /// (U_f is at most `critical_wind_speed`: the branch was found already unstable there with no
+    /// stable point of its own just before, at the first wind speed or after a stretch without a
+    /// frequency; f_f and the eigenvalue are its point's there; a warning says which).
     pub critical_source: Option<flutter::CriticalSource>,
 }
 

@@ -164,7 +164,7 @@ pub fn solve_point_with(
         let k = system.width() * lambda.im / wind_speed;
         let pencil = system.pencil(wind_speed, k).map_err(PointFailure::Aerodynamics)?;
         let products = pencil.products(&z);
-        if !products.iter().all(|v| finite(v)) {
+        if !products.iter().all(finite) {
             return Err(PointFailure::NonFinite("the matrices M, C, K at this wind speed and frequency"));
         }
         let far = shift.factor.as_ref().is_none_or(|kept| (lambda - kept.sigma).norm() > RESHIFT * lambda.norm());

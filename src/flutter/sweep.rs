@@ -283,10 +283,10 @@ impl Track {
         Some(Continuity::Continuous(m))
     }
 
-    /// Drop the latest point, at `u` (it is another branch's root): the branch has lost its root
-    /// after the point before, or after the point it resumed from (if it was just found again at
-    /// `u`, it is still lost, and that seek missed for `reason`).
-    fn lose_last(&mut self, u: f64, reason: LossReason) {
+    /// Drop the latest point, at `u` (it is the root of the branch of mode `other`): the branch
+    /// has lost its root after the point before, or after the point it resumed from (if it was
+    /// just found again at `u`, it is still lost, and that seek missed).
+    fn lose_last(&mut self, u: f64, other: usize) {
         let (since, before) = match (self.resumption.take(), &self.state) {
             (Some(r), _) => (r.since, r.from),
             (None, State::Tracking { previous, .. }) => match previous.last() {
@@ -301,11 +301,12 @@ impl Track {
         match self.losses.last_mut() {
             Some(loss) if loss.found == Some(u) => {
                 loss.found = None;
-                if let LossReason::Jumped(why) = reason {
-                    loss.missed = Some((u, why));
-                }
+                loss.missed = Some((u, format!("the root found there is mode {other}'s branch's")));
             }
-            _ => self.losses.push(Loss { since, reason, found: None, missed: None }),
+            _ => {
+                let reason = LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found the root of mode {other}'s branch"));
+                self.losses.push(Loss { since, reason, found: None, missed: None })
+            }
         }
     }
 
@@ -415,8 +416,7 @@ fn resolve_merges(system: &dyn Aeroelastic, tracks: &mut [Track], u: f64, merged
                 continue;
             };
             let other_mode = tracks[other].branch.mode;
-            let reason = format!("at U = {u:.3} m/s its iteration found the root of mode {other_mode}'s branch");
-            tracks[j].lose_last(u, LossReason::Jumped(reason));
+            tracks[j].lose_last(u, other_mode);
         }
     }
 }
