@@ -324,15 +324,9 @@ pub fn no_flutter_reason(model: &Model, r: &RunResult) -> Option<String> {
     if r.flutter.cancelled {
         return Some("the sweep was cancelled".into());
     }
-    let ws = &model.wind_speed;
-    let unstable_at_start = r.flutter.branches.iter().any(|b| b.log_decrement.first().copied().flatten().is_some_and(|d| d < 0.0));
-    if unstable_at_start {
-        return Some(format!(
-            "already unstable at the first wind speed {} m/s: flutter lies below the range",
-            ws.from
-        ));
-    }
-    Some(format!("no flutter in range up to {} m/s", ws.to))
+    // A branch already unstable at the first wind speed gives a critical speed (an upper bound,
+    // `flutter.critical_source`), so no null U_f has that reason.
+    Some(format!("no flutter in range up to {} m/s", model.wind_speed.to))
 }
 
 /// Options of a study.

@@ -46,7 +46,7 @@ pub(super) fn find_critical(
             b.points.iter().enumerate().filter_map(|(k, p)| p.as_ref().map(|p| (k, p))).collect();
         // A branch already unstable where it is first seen crossed zero below: U_F is at most there.
         if let Some(&(k0, p0)) = converged.first() {
-            if p0.log_decrement() <= 0.0 {
+            if p0.log_decrement() < 0.0 {
                 let u0 = speeds[k0];
                 warnings.push(if k0 == 0 {
                     format!(

@@ -52,10 +52,11 @@ pub enum CriticalSource {
     /// zero of the decrement interpolated linearly between the converged points of the last
     /// bracket, and the eigenvalue (frequency) is interpolated linearly there.
     Interpolated,
-    /// A bound: U_f is at most this wind speed. The branch was found already unstable (decrement
-    /// at most zero) with no stable converged point of its own just before to bracket a crossing:
-    /// at the first wind speed, at its first converged point, or where it was found again after a
-    /// non-oscillatory stretch. The point is its converged point there (its decrement is not zero).
+    /// A bound: U_f is at most this wind speed. The branch was found already unstable with no
+    /// stable converged point of its own just before to bracket a crossing: at its first converged
+    /// point (the first wind speed, or after points that failed; decrement below zero), or where
+    /// it was found again after a non-oscillatory stretch (decrement at most zero). The point is
+    /// its converged point there (its decrement is not zero).
     UpperBound,
 }
 
