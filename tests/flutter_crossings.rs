@@ -352,3 +352,22 @@ fn a_resumed_branch_never_takes_a_followed_branch_root() {
     assert_eq!((c.branch, c.source), (1, CriticalSource::Refined));
     assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);
 }
+
+/// From 22 m/s, with the matrices NaN on 21-25 m/s: mode 1 (U_F,1 = 21 m/s, below the range) has
+/// no point at 22 and 24 m/s and its first converged point, at 26 m/s, is already unstable
+/// (closed-form decrement below zero): U_F <= 26 m/s (`upper_bound`), with a warning. The old
+/// code had no crossing for the branch and reported mode 2's 31 m/s.
+#[test]
+fn a_branch_first_converged_unstable_after_failed_points_bounds_the_critical_speed() {
+    let s = sweep_from(&Synthetic::new((21.0, 25.0), Poison::NonFinite, None), 22.0);
+    assert!(s.branches[0].points[..2].iter().all(Option::is_none));
+    assert!(decrement(0, 26.0) < 0.0);
+    let c = s.critical.expect("a critical candidate");
+    assert_eq!((c.branch, c.source, c.wind_speed), (0, CriticalSource::UpperBound, 26.0));
+    assert!((c.point.eigenvalue - root(0, 26.0)).norm() < 1e-8 * c.point.eigenvalue.norm());
+    assert!(
+        s.warnings.iter().any(|w| w.contains("its first converged point, at U = 26 m/s, is already unstable")),
+        "{:?}",
+        s.warnings
+    );
+}
