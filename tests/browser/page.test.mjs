@@ -85,6 +85,25 @@ test('stiff deck: no flutter in range is said plainly, not as a number', async (
   assert.match(await page.getByTestId('critical-branch').textContent(), /no flutter/);
 });
 
+test('a sweep that starts above flutter reports U_F as an upper bound, marked at the value', async ({ page, url }) => {
+  // The seed plate flutters at 112.09 m/s (its 2-DOF section 112.1, notes Sec. 8): from 120 m/s its
+  // torsion branch is unstable at the first speed, so U_F <= 120 m/s is all the sweep can say.
+  await open(page, url);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  await page.fill('[name="wind_speed.from"]', '120');
+  await page.fill('[name="wind_speed.to"]', '150');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.equal(await num(page, 'critical-wind-speed'), 120);
+  assert.equal(await page.getByTestId('critical-upper-bound').isVisible(), true);
+  assert.equal(await page.getByTestId('critical-approximate').isVisible(), false);
+  // The seed plate from its default range: a refined crossing, no mark.
+  await page.fill('[name="wind_speed.from"]', '1');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.equal(await page.getByTestId('critical-upper-bound').isVisible(), false);
+});
+
 test('invalid input: each message sits next to its input', async ({ page, url, shot }) => {
   await open(page, url, hashOf({ wind_speed: { from: 1, to: 2, step: 1 } }));
   await page.getByTestId('preset').selectOption('seed-plate');
