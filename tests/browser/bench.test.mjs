@@ -58,9 +58,12 @@ const NATIVE_RESULTS = {
 // say what the growth buys"; docs/performance.md, "Module size"). The size work brought it to
 // 1 194 141 B; issue 15's properties along the bridge then added 66 KB of its own code (segment
 // checks and zones, slope ties and the serde of the new fields): 1 259 804 B.
-// 1.3 MB leaves that growth room and still catches a regression like issue 16's (+490 KB).
-// The gzip size is recorded, not budgeted: it follows the raw size.
-const BUDGET_BYTES = 1.3e6;
+// 1.3 MB left that growth room (1 294 716 B before issue 21). Issue 21's honest numbers then added
+// 72 KB of their own code (error values that carry the offending value and its message, the
+// validator's every-problem-in-one-round pass, the 18-derivative axis shift, lost-branch seeks,
+// the estimates' assumptions and reasons): 1 366 849 B. 1.4 MB still catches a regression like
+// issue 16's (+490 KB). The gzip size is recorded, not budgeted: it follows the raw size.
+const BUDGET_BYTES = 1.4e6;
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
