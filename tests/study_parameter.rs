@@ -302,3 +302,20 @@ fn command_line_study_prints_json_and_csv_and_exits_2_on_bad_input() {
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_file(&path);
 }
+
+/// A study point says how its U_f was found, as a single run does: varying where the sweep starts
+/// across the seed plate's flutter speed (112.09 m/s; its 2-DOF section 112.1, notes Sec. 8), the
+/// points that start below it refine the crossing, the one that starts above (120 m/s) can only
+/// bound it (U_f <= 120 m/s, `upper_bound`).
+#[test]
+fn study_points_say_how_their_critical_speed_was_found() {
+    use stripflutter::flutter::CriticalSource;
+    let r = run_study(&preset("seed-plate"), "wind_speed.from", 80.0, 120.0, 3);
+    let sources: Vec<_> = r.points.iter().map(|p| p.critical_source).collect();
+    assert_eq!(sources, [Some(CriticalSource::Refined), Some(CriticalSource::Refined), Some(CriticalSource::UpperBound)]);
+    assert_eq!(r.points[2].critical_wind_speed, Some(120.0));
+    // The refined points are the seed plate's own crossing, whatever the start: the refinement
+    // stops at a bracket of 1e-4 m/s (flutter::SPEED_TOLERANCE), so two starts agree within 2e-4.
+    const TWO_BRACKETS: f64 = 2e-4;
+    assert!((r.points[0].critical_wind_speed.unwrap() - r.points[1].critical_wind_speed.unwrap()).abs() < TWO_BRACKETS);
+}

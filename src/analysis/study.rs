@@ -51,6 +51,9 @@ pub struct StudyPoint {
     pub critical_wind_speed: Option<f64>,
     /// Critical flutter frequency f_f [Hz].
     pub critical_frequency_hz: Option<f64>,
+    /// How U_f was found, as in a single run's `flutter.critical_source`: `refined`,
+    /// `interpolated` (approximate) or `upper_bound` (U_f is at most this speed); `null` with U_f.
+    pub critical_source: Option<crate::flutter::CriticalSource>,
     /// Reduced frequency at flutter K_f = B omega_f / U_f [-].
     pub critical_reduced_frequency: Option<f64>,
     /// Static divergence speed U_d [m/s] within the range, or `null`.
@@ -382,6 +385,7 @@ fn point(
         value,
         critical_wind_speed: None,
         critical_frequency_hz: None,
+        critical_source: None,
         critical_reduced_frequency: None,
         divergence_wind_speed: None,
         reason: None,
@@ -421,6 +425,7 @@ fn point(
         Ok(r) => {
             p.critical_wind_speed = r.flutter.critical_wind_speed;
             p.critical_frequency_hz = r.flutter.critical_frequency_hz;
+            p.critical_source = r.flutter.critical_source;
             p.critical_reduced_frequency = r.flutter.critical_reduced_frequency;
             p.divergence_wind_speed = r.flutter.divergence_wind_speed;
             p.reason = no_flutter_reason(&model, &r);

@@ -43,7 +43,7 @@ pub struct Critical {
 }
 
 /// How the critical point was found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CriticalSource {
     /// Regula falsi to [`SPEED_TOLERANCE`], the point converged at U_f.
