@@ -144,7 +144,8 @@ const WASM_FEATURES = ['simd', 'bulk-memory', 'nontrapping-float-to-int', 'sign-
 ensureWasmBindgen();
 ensureWasmOpt();
 buildWasm();
-const wasm = path.join(root, 'target', TARGET, 'release', 'stripflutter.wasm');
+// (CARGO_TARGET_DIR moves cargo's outputs: each git worktree builds into its own.)
+const wasm = path.join(path.resolve(root, process.env.CARGO_TARGET_DIR || 'target'), TARGET, 'release', 'stripflutter.wasm');
 if (!existsSync(wasm)) fail(`${wasm} missing after the build`);
 mkdirSync(path.join(root, 'www', 'pkg'), { recursive: true });
 if (run('wasm-bindgen', ['--target', 'web', '--no-typescript', '--out-dir', path.join(root, 'www', 'pkg'), wasm]) !== 0) {
