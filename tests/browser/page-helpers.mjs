@@ -13,7 +13,7 @@ export function nativeBinary() {
   const env = { ...process.env, PATH: `${path.join(process.env.CARGO_HOME || path.join(homedir(), '.cargo'), 'bin')}${path.delimiter}${process.env.PATH}` };
   const r = spawnSync('cargo', ['build', '--release', '--quiet', '--bin', 'stripflutter'], { cwd: root, env, encoding: 'utf8' });
   assert.equal(r.status, 0, `cargo build --release: ${r.stderr}`);
-  return path.join(root, 'target', 'release', 'stripflutter');
+  return path.join(path.resolve(root, process.env.CARGO_TARGET_DIR || 'target'), 'release', 'stripflutter');
 }
 
 /** Open the page (optionally with a `#model=` hash) and wait until the page and wasm are ready. */
