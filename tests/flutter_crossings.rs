@@ -222,11 +222,13 @@ fn a_branch_lost_and_found_again_is_followed_to_its_crossing() {
             assert!((p.eigenvalue - root(0, *u)).norm() < 1e-8 * p.eigenvalue.norm(), "mode 1 at {u} m/s");
         }
     }
+    // Damped before it turned overdamped: routine, a note (issue 24), not a warning.
     assert!(
-        s.warnings.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory") && w.contains("found again at U = 16")),
+        s.notes.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory") && w.contains("found again at U = 16")),
         "{:?}",
-        s.warnings
+        s.notes
     );
+    assert!(!s.warnings.iter().any(|w| w.contains("non-oscillatory")), "{:?}", s.warnings);
     let c = s.critical.expect("flutters");
     assert_eq!(c.branch, 0, "mode 1's crossing at 21 m/s");
     assert_eq!(c.source, CriticalSource::Refined);

@@ -228,8 +228,10 @@ fn five_rows_of_exact_theodorsen_flutter_as_the_two_dof_check() {
     println!("five rows of the notes' exact C(k): U_f {u} m/s at {f} Hz (notes' 2-DOF: 112.8 at 0.1039)");
     assert!((u / 112.8 - 1.0).abs() < FIVE_ROW_TABLE && (f / 0.1039 - 1.0).abs() < FIVE_ROW_TABLE, "{u} m/s at {f} Hz");
     assert_eq!(r.flutter.critical_branch, Some(4));
-    // The coverage warning says where the critical point lies and which branches left the table.
-    let w = r.warnings.iter().find(|w| w.starts_with("derivatives.table covers")).expect("a coverage warning");
+    // The coverage message says where the critical point lies and which branches left the table;
+    // with the critical point inside the table it is a note (issue 24), not a warning.
+    assert!(!r.warnings.iter().any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.warnings);
+    let w = r.notes.iter().find(|w| w.starts_with("derivatives.table covers")).expect("a coverage note");
     assert!(w.contains("the critical point (U/(f B) = 27.") && w.contains("lies inside it"), "{w}");
     assert!(w.contains("mode 4 (torsion 1) below it at U = 1 to"), "{w}");
 }

@@ -104,7 +104,7 @@ fn derivative_table_not_covering_the_sweep() {
     v["derivatives"] = json!({ "table": serde_json::to_value(&table).unwrap() });
     let (model, _) = analysis::parse(&v).unwrap();
     let r = analysis::run(&model, &mut |_| true).unwrap();
-    assert!(!r.warnings.iter().any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.warnings);
+    assert!(!r.warnings.iter().chain(&r.notes).any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.warnings);
 }
 
 fn merge(v: &mut Value, patch: &Value) {

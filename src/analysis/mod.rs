@@ -243,8 +243,12 @@ pub struct RunResult {
     pub flutter: FlutterResult,
     /// Closed-form estimates.
     pub estimates: EstimatesResult,
-    /// Warnings that did not stop the run.
+    /// Warnings that did not stop the run: what can make a result wrong.
     pub warnings: Vec<String>,
+    /// Notes on normal behaviour, which cannot make the result wrong (a damped branch turning
+    /// overdamped, a table extrapolated only away from the critical point); absent when none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// Properties of a cross-section deck from its strips (absent for a flat plate or a section model).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub section_properties: Option<crate::structure::section::SectionProperties>,
@@ -396,13 +400,13 @@ fn short(x: f64) -> String {
 /// Where the sweep stands against a measured table, when some branch left it: whether the
 /// critical point itself lies inside the table, and which branches were extrapolated, at which
 /// end and over which wind speeds. `None` without a table or when every point lies inside it.
-fn table_coverage(model: &Model, sweep: &flutter::Sweep, width: f64) -> Option<String> {
+fn table_coverage(model: &Model, sweep: &flutter::Sweep, width: f64) -> Option<Coverage> {
     table_coverage_over(model, sweep, width, width)
 }
 
 /// As [`table_coverage`] for a deck whose width runs from `narrowest` to `widest` [m] along the
 /// span: at each point the table is read from `U/(f B_widest)` to `U/(f B_narrowest)`.
-fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, widest: f64) -> Option<String> {
+fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, widest: f64) -> Option<Coverage> {
     let Derivatives::Table(table) = &model.derivatives else { return None };
     let (lo, hi) = (*table.reduced_velocity.first()?, *table.reduced_velocity.last()?);
     let reduced = |u: f64, p: &flutter::Point, width: f64| u / (p.frequency_hz() * width);
@@ -433,12 +437,14 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
     if left.is_empty() {
         return None;
     }
+    let mut inside = false;
     let critical = match &sweep.critical {
         None => "there is no critical point in range".to_string(),
         Some(c) => {
             let (least, most) = (reduced(c.wind_speed, &c.point, widest), reduced(c.wind_speed, &c.point, narrowest));
             let ur = if least == most { format!("{least:.3}") } else { format!("{least:.3} to {most:.3} over the deck's widths") };
             if lo <= least && most <= hi {
+                inside = true;
                 format!("the critical point (U/(f B) = {ur}) lies inside it")
             } else {
                 let side = if least < lo { "below" } else { "above" };
@@ -450,12 +456,29 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
         aero::Extrapolation::Reduced => "the end rows' reduced coefficients held",
         aero::Extrapolation::Hold => "the end rows held",
     };
-    Some(format!(
+    let text = format!(
         "derivatives.table covers U/(f B) = {} to {}: {critical}; extrapolated ({how}) for {}",
         short(lo),
         short(hi),
         left.join(", ")
-    ))
+    );
+    Some(Coverage { text, routine: inside })
+}
+
+/// What [`table_coverage`] says, and whether it is routine: the critical point lies inside the
+/// table, so U_F and f_F rest on measured rows only (extrapolation elsewhere changes no number
+/// the run reports as critical). Otherwise (U_F on extrapolated rows, or no critical point in
+/// range, a verdict that rests on them) it is a warning.
+struct Coverage {
+    text: String,
+    routine: bool,
+}
+
+impl Coverage {
+    /// Put the message among the run's `notes` when routine, else among its `warnings`.
+    fn file(self, warnings: &mut Vec<String>, notes: &mut Vec<String>) {
+        if self.routine { notes.push(self.text) } else { warnings.push(self.text) }
+    }
 }
 
 /// Static divergence with a measured table: the static limit `K -> 0` lies beyond the table's top
@@ -749,7 +772,10 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     }
     warnings.extend(fallback);
     warnings.extend(sweep.warnings.iter().cloned());
-    warnings.extend(table_coverage(model, &sweep, width));
+    let mut notes = sweep.notes.clone();
+    if let Some(c) = table_coverage(model, &sweep, width) {
+        c.file(&mut warnings, &mut notes);
+    }
     warnings.extend(divergence_note);
     let flutter_mode = sweep.critical.as_ref().map(|c| {
         let physical: DVector<Complex<f64>> = match model.analysis.method {
@@ -771,6 +797,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         modes: modes.clone(),
         estimates,
         warnings,
+        notes,
         section_properties: (!deck.layout.flat).then(|| deck.properties()).transpose()?,
     };
     Ok((result, DeckSetup { flutter_vector, ..setup }))

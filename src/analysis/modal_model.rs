@@ -213,9 +213,12 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
         .collect();
     let sweep = flutter::sweep(&system, &starts, speeds, progress);
     let mut warnings: Vec<String> = sweep.warnings.clone();
+    let mut notes = sweep.notes.clone();
     let widths = m.element_widths();
     let (narrowest, widest) = widths.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &w| (a.min(w), b.max(w)));
-    warnings.extend(table_coverage_over(model, &sweep, narrowest, widest));
+    if let Some(c) = table_coverage_over(model, &sweep, narrowest, widest) {
+        c.file(&mut warnings, &mut notes);
+    }
     let divergence = system.divergence_speed()?.filter(|u| *u <= model.wind_speed.to);
     let flutter_mode = sweep.critical.as_ref().map(|c| {
         let eta = &c.point.vector;
@@ -229,7 +232,7 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
         flutter_mode(m.positions.clone(), along(1), along(2), m.width / 2.0)
     });
     let estimates = modal_estimates(model, m, &modes);
-    Ok(RunResult { unknowns: used.len(), section_properties: None, flutter: flutter_result(&sweep, divergence, flutter_mode, m.width), modes, estimates, warnings })
+    Ok(RunResult { unknowns: used.len(), section_properties: None, flutter: flutter_result(&sweep, divergence, flutter_mode, m.width), modes, estimates, warnings, notes })
 }
 
 /// A modal model's system at wind speed `U` and reduced frequency `K`, as its sweep uses it: the

@@ -115,7 +115,10 @@ pub(super) fn run_section(
     let starts: Vec<BranchStart> = modes.iter().map(|m| branch_start(m, m.vector.clone())).collect();
     let sweep = flutter::sweep(&sys, &starts, speeds, progress);
     let mut warnings = sweep.warnings.clone();
-    warnings.extend(table_coverage(model, &sweep, section.width));
+    let mut notes = sweep.notes.clone();
+    if let Some(c) = table_coverage(model, &sweep, section.width) {
+        c.file(&mut warnings, &mut notes);
+    }
     let (unit, _) = sys.aero(1.0, STATIC_REDUCED_FREQUENCY)?;
     let (divergence, note) =
         table_divergence(model, flutter::divergence_speed(&sys.stiffness, &unit).filter(|u| *u <= model.wind_speed.to))?;
@@ -130,6 +133,7 @@ pub(super) fn run_section(
         modes,
         estimates: estimates(&section.estimate_properties(model.air_density)),
         warnings,
+        notes,
         section_properties: None,
     })
 }

@@ -71,6 +71,10 @@ pub struct Sweep {
     pub critical: Option<Critical>,
     /// Warnings met on the way (points not converged, continuity uncertain, ...).
     pub warnings: Vec<String>,
+    /// Notes on normal behaviour met on the way, which cannot make the result wrong: a damped
+    /// branch (log decrement above zero at its last own point) turning overdamped, its two complex
+    /// roots meeting on the real axis in the stable half-plane (see [`Track::is_routine`]).
+    pub notes: Vec<String>,
     /// Whether the sweep was stopped by the progress callback.
     pub cancelled: bool,
     /// Factorisations of `P` done, refinement of the critical speed included.
@@ -147,6 +151,8 @@ impl Continuity {
 /// find it (wind speed, why).
 struct Loss {
     since: f64,
+    /// The branch's last own point before the loss was damped (log decrement above zero).
+    damped: bool,
     reason: LossReason,
     found: Option<f64>,
     missed: Option<(f64, String)>,
@@ -298,6 +304,7 @@ impl Track {
         };
         self.branch.points.pop();
         self.branch.points.push(None);
+        let damped = before.log_decrement() > 0.0;
         self.state = State::Lost { wind_speed: since, point: before };
         match self.losses.last_mut() {
             Some(loss) if loss.found == Some(u) => {
@@ -306,7 +313,7 @@ impl Track {
             }
             _ => {
                 let reason = LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found the root of mode {other}'s branch"));
-                self.losses.push(Loss { since, reason, found: None, missed: None })
+                self.losses.push(Loss { since, damped, reason, found: None, missed: None })
             }
         }
     }
@@ -321,16 +328,37 @@ impl Track {
         let State::Tracking { wind_speed, point, .. } = &self.state else { return };
         let (since, point) = (*wind_speed, point.clone());
         self.resumption = None;
+        let damped = point.log_decrement() > 0.0;
         self.state = State::Lost { wind_speed: since, point };
-        self.losses.push(Loss { since, reason, found: None, missed: None });
+        self.losses.push(Loss { since, damped, reason, found: None, missed: None });
     }
 
     /// What went wrong on this branch, in words: where it turned non-oscillatory, where it had no
     /// converged point, where its continuity was uncertain, where it lost its identity.
     fn warnings(&self) -> Vec<String> {
+        self.messages(false)
+    }
+
+    /// The branch's notes: its routine losses (see [`Track::is_routine`]), in the words of
+    /// [`Track::warnings`].
+    fn notes(&self) -> Vec<String> {
+        self.messages(true)
+    }
+
+    /// A loss is routine when a damped branch (log decrement above zero at its last own point)
+    /// turns non-oscillatory: its complex pair met on the real axis in the stable half-plane, the
+    /// overdamping of a heave branch as the aerodynamic damping grows with U. A real root crossing
+    /// zero is divergence, found on its own ([`crate::flutter::divergence`]); a branch found again
+    /// already unstable is warned of where the critical point is sought.
+    fn is_routine(loss: &Loss) -> bool {
+        loss.damped && matches!(loss.reason, LossReason::NonOscillatory(_))
+    }
+
+    /// The routine losses' messages (`routine`) or the others' and the rest of what went wrong.
+    fn messages(&self, routine: bool) -> Vec<String> {
         let mode = self.branch.mode;
         let mut out = Vec::new();
-        for loss in &self.losses {
+        for loss in self.losses.iter().filter(|l| Track::is_routine(l) == routine) {
             let again = match loss.found {
                 Some(f) => format!(
                     "it is found again at U = {f:.3} m/s (mass-weighted MAC with its last own point at least {CONTINUITY_MAC})"
@@ -357,6 +385,9 @@ impl Track {
                     format!("branch of mode {mode} loses its root after U = {:.3} m/s: {reason}; {again}", loss.since)
                 }
             });
+        }
+        if routine {
+            return out;
         }
         let other: Vec<&(f64, PointFailure)> =
             self.failures.iter().filter(|(_, f)| *f != PointFailure::LostFrequency).collect();
@@ -444,6 +475,7 @@ pub fn sweep(
         }
     }
     let mut warnings: Vec<String> = tracks.iter().flat_map(Track::warnings).collect();
+    let notes: Vec<String> = tracks.iter().flat_map(Track::notes).collect();
     for ((a, b), u, count) in merged {
         warnings.push(format!(
             "branches of modes {} and {} merged (the same eigenvalue) at {count} wind speed(s), the first at U = {u:.3} m/s",
@@ -457,7 +489,7 @@ pub fn sweep(
         if cancelled { None } else { find_critical(system, &branches, &non_oscillatory, &speeds_done, &mut warnings, &mut shifts) };
     let factorisations = shifts.iter().map(|s| s.factorisations).sum();
     let steps = shifts.iter().map(|s| s.steps).sum();
-    Sweep { wind_speeds: speeds_done, branches, critical, warnings, cancelled, factorisations, steps }
+    Sweep { wind_speeds: speeds_done, branches, critical, warnings, notes, cancelled, factorisations, steps }
 }
 
 /// Continue a branch from its last point at `u0` to wind speed `u`, halving the step when the
