@@ -159,7 +159,8 @@ pub fn modal_model(model_json: &str, nodes: u32) -> Result<String, JsValue> {
     serde_json::to_string_pretty(&v).map_err(|e| failure("output", &e.to_string()))
 }
 
-/// A modal model (`{"modal": ...}` part, JSON text) from an FE node table in CSV, the modes'
+/// A modal model and what the import did (`{model, report}`, JSON text: the `modal` part and its
+/// [`crate::model::modal::ImportReport`]) from an FE node table in CSV, the modes'
 /// properties (`[{name, frequency_hz, generalized_mass, damping_ratio?}]`, JSON text), the axis
 /// mapping (`{along, up, wind_towards, rotation?}`, JSON text) and the deck width [m]; see
 /// [`crate::model::modal::import_csv`]. Errors name the line, column or field.
@@ -169,8 +170,8 @@ pub fn import_modal_csv(csv: &str, properties_json: &str, axes_json: &str, width
         serde_json::from_str(properties_json).map_err(|e| failure("invalid", &format!("modal.properties: {e}")))?;
     let axes: crate::model::modal::AxisMapping =
         serde_json::from_str(axes_json).map_err(|e| failure("invalid", &format!("modal.axes: {e}")))?;
-    let modal = crate::model::modal::import_csv(csv, &properties, axes, width).map_err(|e| error_to_js(&e))?;
-    serde_json::to_string_pretty(&modal).map_err(|e| failure("output", &e.to_string()))
+    let imported = crate::model::modal::import_csv(csv, &properties, axes, width).map_err(|e| error_to_js(&e))?;
+    serde_json::to_string_pretty(&imported).map_err(|e| failure("output", &e.to_string()))
 }
 
 /// Wrap a JS progress callback: a falsy return value (other than `undefined`) cancels.

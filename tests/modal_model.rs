@@ -274,7 +274,7 @@ fn fe_model(wind_towards: Axis, derivatives: Value) -> Value {
         ModeProperties { name: "T1".into(), frequency_hz: 0.205, generalized_mass: 2.0e9, damping_ratio: None },
     ];
     let axes = AxisMapping { along: Axis::PlusX, up: Axis::PlusZ, wind_towards, rotation: RotationSense::RightHand };
-    let modal = import_csv(FE_TABLE, &props, axes, 40.0).unwrap();
+    let modal = import_csv(FE_TABLE, &props, axes, 40.0).unwrap().model;
     json!({"modal": serde_json::to_value(&modal).unwrap(), "air_density": 1.225, "derivatives": derivatives,
            "wind_speed": {"from": 1.0, "to": 200.0, "step": 1.0}})
 }
@@ -437,4 +437,104 @@ fn working_of_a_modal_model_shows_its_modal_matrices() {
     // Unit generalised mass: K_s = diag(omega_i^2).
     let w1 = 2.0 * std::f64::consts::PI * 0.1;
     assert!((f.structural_stiffness[0][0] / (w1 * w1) - 1.0).abs() < 1e-12);
+}
+
+// ---------------------------------------------------------------- the import's report (issue 24)
+
+fn half_sine_props() -> Vec<ModeProperties> {
+    vec![
+        ModeProperties { name: "V1".into(), frequency_hz: 0.1, generalized_mass: 1e7, damping_ratio: None },
+        ModeProperties { name: "T1".into(), frequency_hz: 0.3, generalized_mass: 1e9, damping_ratio: None },
+    ]
+}
+fn sap_axes() -> AxisMapping {
+    AxisMapping { along: Axis::PlusX, up: Axis::PlusZ, wind_towards: Axis::PlusY, rotation: RotationSense::RightHand }
+}
+/// V1: uz = sin(pi x / 300), T1: rx = 0.01 sin(pi x / 300), at x = 0, 25, ..., 300, written with
+/// `sep` between cells and `point` as the decimal mark.
+fn half_sine_table(sep: &str, point: &str) -> String {
+    let mut t = format!("x{sep}V1:uz{sep}T1:rx\n");
+    for i in 0..=12 {
+        let x = 25.0 * i as f64;
+        let s = (std::f64::consts::PI * x / 300.0).sin();
+        let cells = [format!("{x}"), format!("{s:.6}"), format!("{:.8}", 0.01 * s)];
+        t += &cells.map(|c| c.replace('.', point)).join(sep);
+        t.push('\n');
+    }
+    t
+}
+
+#[test]
+fn a_mistyped_first_coordinate_is_reported_as_the_line_moved() {
+    // The issue's case: the first node's x typed 900 instead of 0. The sort moves that one line
+    // (line 2: the header is line 1), and the report says so with the span it now covers.
+    let table = half_sine_table(",", ".").replacen("\n0,", "\n900,", 1);
+    let imported = import_csv(&table, &half_sine_props(), sap_axes(), 20.0).unwrap();
+    let r = &imported.report;
+    assert_eq!(r.reordered.len(), 1, "{:?}", r.reordered);
+    assert_eq!((r.reordered[0].line, r.reordered[0].position), (2, 900.0));
+    assert_eq!(r.span, [25.0, 900.0]);
+    assert!(r.lines.iter().any(|l| l.contains("1 line(s) out of order") && l.contains("line 2 (y = 900 m)")), "{:?}", r.lines);
+    // In order: nothing moved.
+    let ok = import_csv(&half_sine_table(",", "."), &half_sine_props(), sap_axes(), 20.0).unwrap();
+    assert!(ok.report.reordered.is_empty());
+    assert_eq!(ok.report.span, [0.0, 300.0]);
+}
+
+#[test]
+fn a_european_table_reads_as_the_same_table_with_points() {
+    // Semicolons between cells and decimal commas: the same numbers as the comma table.
+    let plain = import_csv(&half_sine_table(",", "."), &half_sine_props(), sap_axes(), 20.0).unwrap();
+    let euro = import_csv(&half_sine_table(";", ","), &half_sine_props(), sap_axes(), 20.0).unwrap();
+    assert_eq!(plain.model, euro.model);
+    assert_eq!(euro.report.separator, "semicolons, decimal commas read");
+    // A bad cell there names the separator once per cell, not a flood of split halves.
+    let bad = half_sine_table(";", ",").replacen("0,258819", "0,25x", 1);
+    match import_csv(&bad, &half_sine_props(), sap_axes(), 20.0) {
+        Err(Error::Invalid(list)) => {
+            assert_eq!(list.len(), 1, "{list:?}");
+            assert!(list[0].to_string().contains("cells split at semicolons, decimal commas read"), "{}", list[0]);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn each_mode_kind_and_an_open_end_are_found() {
+    // Pure uz and pure rx: all of the squared amplitude in one component.
+    let r = import_csv(&half_sine_table(",", "."), &half_sine_props(), sap_axes(), 20.0).unwrap().report;
+    assert_eq!((r.modes[0].name.as_str(), r.modes[0].kind.as_str()), ("V1", "vertical"));
+    assert_eq!(r.modes[0].shares, [0.0, 1.0, 0.0]);
+    assert_eq!(r.modes[1].kind, "torsion");
+    assert!(r.open_ends.is_empty(), "sines vanish at both ends: {:?}", r.open_ends);
+    // A mode with h = b alpha at every node (b = 10 m: uz = 10 rx) is half and half: mixed.
+    let mixed = "x,M:uz,M:rx\n0,0,0\n100,1,0.1\n200,1,0.1\n300,0,0\n";
+    let props = [ModeProperties { name: "M".into(), frequency_hz: 0.2, generalized_mass: 1e7, damping_ratio: None }];
+    let m = import_csv(mixed, &props, sap_axes(), 20.0).unwrap().report;
+    assert_eq!(m.modes[0].kind, "mixed");
+    assert!((m.modes[0].shares[1] - 0.5).abs() < 1e-12 && (m.modes[0].shares[2] - 0.5).abs() < 1e-12, "{:?}", m.modes[0].shares);
+    // The table cut at x = 250 of the 300 m half sine: V1 is sin(5 pi / 6) = 0.5 of its largest
+    // (1 at x = 150) at the last node.
+    let cut: String = half_sine_table(",", ".").lines().take(12).map(|l| format!("{l}\n")).collect();
+    let r = import_csv(&cut, &half_sine_props(), sap_axes(), 20.0).unwrap().report;
+    let v1 = r.open_ends.iter().find(|o| o.mode == "V1").expect("V1 moves at x = 250");
+    assert_eq!(v1.position, 250.0);
+    assert!((v1.ratio - 0.5).abs() < 1e-6, "{}", v1.ratio);
+}
+
+#[test]
+fn a_width_column_gives_the_segments() {
+    // Widths 20 m from 0 to 100, 26 m from 100 to 200, 20 m after: one segment 100..200 of 26 m
+    // (the width in a row is the element's from that node to the next; the last row's is unused).
+    let mut t = String::from("x,width,V1:uz\n");
+    for (x, w) in [(0, 20), (50, 20), (100, 26), (150, 26), (200, 20), (250, 20), (300, 20)] {
+        let s = (std::f64::consts::PI * x as f64 / 300.0).sin();
+        t += &format!("{x},{w},{s}\n");
+    }
+    let props = [half_sine_props()[0].clone()];
+    let imported = import_csv(&t, &props, sap_axes(), 20.0).unwrap();
+    let segs: Vec<(f64, f64, f64)> = imported.model.segments.iter().map(|s| (s.from, s.to, s.width)).collect();
+    assert_eq!(segs, vec![(100.0, 200.0, 26.0)]);
+    assert_eq!(imported.model.element_widths(), vec![20.0, 20.0, 26.0, 26.0, 20.0, 20.0]);
+    assert_eq!(imported.report.segments, 1);
 }

@@ -404,20 +404,32 @@ pub struct ModeProperties {
 /// The table: a header, then one line per node. The first column is the node's coordinate along
 /// the deck (FE axis `axes.along`) [m]; every other column is named `MODE:COMPONENT` with a
 /// component `ux`, `uy`, `uz` (translations [m]) or `rx`, `ry`, `rz` (rotations [rad]) in the FE
-/// axes, e.g. `x,V1:uz,V1:uy,V1:rx,T1:uz,T1:uy,T1:rx`. Components not given are zero. Cells split
-/// as derivative tables do (commas, semicolons, tabs or spaces). Nodes are sorted along the deck
-/// (`axes.along` pointing backwards is taken as given: positions are the coordinate as written).
-/// Errors name the line and column (`modal.csv line 4, column 3`).
-pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, width: f64) -> Result<ModalModel, Error> {
+/// axes, e.g. `x,V1:uz,V1:uy,V1:rx,T1:uz,T1:uy,T1:rx`. Components not given are zero. An optional
+/// column `width` [m] gives the deck width from its node to the next ([`WIDTH_COLUMN`]): where it
+/// differs from `width`, the elements form `segments` of their own width. Cells split as
+/// derivative tables do (commas, semicolons, tabs or spaces), except that a header with a
+/// semicolon (or, without one, a tab) splits every line there only and reads decimal commas
+/// (`0,25` is 0.25: a European export). Nodes are sorted along the deck (`axes.along` pointing
+/// backwards is taken as given: positions are the coordinate as written), and the
+/// [`ImportReport`] says which lines moved. Errors name the line and column
+/// (`modal.csv line 4, column 3`).
+pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, width: f64) -> Result<Imported, Error> {
     let mut e = axes.check("modal.axes");
+    let cells_of = Separator::of(csv);
     let mut lines = csv.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let Some((_, header)) = lines.next() else {
         return Err(Error::field("modal.csv", "empty", "needs a header and one line per node"));
     };
-    let header = crate::aero::table::split_cells(header);
+    let header = cells_of.split(header);
     let mut columns: Vec<(usize, usize)> = Vec::new(); // (mode index, component)
     let mut names: Vec<String> = Vec::new();
+    let mut width_column: Option<usize> = None;
     for (c, cell) in header.iter().enumerate().skip(1) {
+        if cell.trim().eq_ignore_ascii_case(WIDTH_COLUMN) && width_column.is_none() {
+            width_column = Some(c);
+            columns.push((usize::MAX, 0));
+            continue;
+        }
         let parsed = cell.rsplit_once(':').and_then(|(m, comp)| component(comp).map(|k| (m.trim().to_string(), k)));
         match parsed {
             Some((m, k)) => {
@@ -435,27 +447,34 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
         }
     }
     let mut rows: Vec<(f64, Vec<[f64; 6]>)> = Vec::new();
+    let mut row_widths: Vec<f64> = Vec::new();
+    let mut line_numbers: Vec<usize> = Vec::new();
     for (l, line) in lines {
-        let cells = crate::aero::table::split_cells(line);
+        let cells = cells_of.split(line);
         if cells.len() != header.len() {
             e.push(FieldError::new(format!("modal.csv line {}", l + 1), format!("{} cells", cells.len()), format!("must have {} cells, as the header", header.len())));
             continue;
         }
         let mut values = vec![[0.0; 6]; names.len()];
         let mut y = f64::NAN;
+        let mut row_width = f64::NAN;
         for (c, cell) in cells.iter().enumerate() {
-            let v = cell.parse::<f64>().ok().filter(|v| v.is_finite());
+            let v = cells_of.number(cell);
             let Some(v) = v else {
-                e.push(FieldError::new(format!("modal.csv line {}, column {}", l + 1, c + 1), format!("\"{cell}\""), "must be a finite number"));
+                e.push(FieldError::new(format!("modal.csv line {}, column {}", l + 1, c + 1), format!("\"{cell}\""), cells_of.not_a_number()));
                 continue;
             };
             if c == 0 {
                 y = v;
+            } else if Some(c) == width_column {
+                row_width = v;
             } else if let Some(&(j, k)) = columns.get(c - 1) {
                 values[j][k] = v;
             }
         }
         rows.push((y, values));
+        row_widths.push(row_width);
+        line_numbers.push(l + 1);
     }
     let mut modes = Vec::new();
     for (j, name) in names.iter().enumerate() {
@@ -467,8 +486,14 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
     if !e.is_empty() {
         return Err(Error::Invalid(e));
     }
-    crate::linalg::sort::sort_by(&mut rows, |a, b| a.0.total_cmp(&b.0));
-    let positions = rows.iter().map(|r| r.0).collect();
+    let moved = out_of_order(&rows.iter().map(|r| r.0).collect::<Vec<f64>>());
+    let reordered: Vec<ReorderedLine> = moved.iter().map(|&i| ReorderedLine { line: line_numbers[i], position: rows[i].0 }).collect();
+    let mut order: Vec<usize> = (0..rows.len()).collect();
+    crate::linalg::sort::sort_by(&mut order, |&a, &b| rows[a].0.total_cmp(&rows[b].0));
+    let rows: Vec<(f64, Vec<[f64; 6]>)> = order.iter().map(|&i| rows[i].clone()).collect();
+    let row_widths: Vec<f64> = order.iter().map(|&i| row_widths[i]).collect();
+    let positions: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    let segments = if width_column.is_some() { width_segments(&positions, &row_widths, width) } else { Vec::new() };
     let modes = modes
         .into_iter()
         .map(|(j, p)| {
@@ -490,11 +515,265 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
             }
         })
         .collect();
-    let model = ModalModel { width, elastic_axis: default_elastic_axis(), positions, modes, integration: Integration::default(), segments: Vec::new(), axes: Some(axes) };
+    let model = ModalModel { width, elastic_axis: default_elastic_axis(), positions, modes, integration: Integration::default(), segments, axes: Some(axes) };
     let errors = check(&model);
     if errors.is_empty() {
-        Ok(model)
+        let report = ImportReport::of(&model, reordered, cells_of);
+        Ok(Imported { model, report })
     } else {
         Err(Error::Invalid(errors))
     }
+}
+
+// ---------------------------------------------------------------- the import's report (issue 24)
+
+/// Header of the optional node-table column of deck widths [m] (from the node to the next).
+pub const WIDTH_COLUMN: &str = "width";
+
+/// Share of a mode's squared amplitude along the deck (torsion as the edge's motion `b alpha`)
+/// above which one component names its kind (`vertical`, `torsion`, `lateral`); below it for
+/// every component the mode is `mixed`. 0.8: a mode 80 % one way is called that way by engineers
+/// reading an FE listing; coupled modes of a cable-stayed deck fall below it.
+pub const KIND_SHARE: f64 = 0.8;
+
+/// An end node's amplitude, relative to the mode's largest, above which the report says the table
+/// may stop short of a support: a deck mode vanishes (vertical, torsion) at abutments with
+/// bearings, so a table whose end nodes move by a tenth of the largest amplitude either does not
+/// reach the support or ends at a free or elastic end (a cantilever, a pier with elastic bearings).
+pub const OPEN_END: f64 = 0.1;
+
+/// A modal model imported from a node table, and what the import did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Imported {
+    /// The model (a `modal` part).
+    pub model: ModalModel,
+    /// What the import did to the table and found in it.
+    pub report: ImportReport,
+}
+
+/// A line of the table that was not in increasing order of its coordinate and was moved by the
+/// sort (one of the fewest lines whose removal leaves the rest in order).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReorderedLine {
+    /// Line of the CSV text, from 1
+    pub line: usize,
+    /// Its coordinate along the deck y [m]
+    pub position: f64,
+}
+
+/// One mode of the table: the kind its amplitudes show.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ImportedMode {
+    /// Its name in the header.
+    pub name: String,
+    /// `vertical`, `torsion`, `lateral` (one component above [`KIND_SHARE`]) or `mixed`.
+    pub kind: String,
+    /// Shares of sum p^2, sum h^2 and sum (b alpha)^2 over the nodes [-] (lateral, vertical,
+    /// torsion; they add to 1).
+    pub shares: [f64; 3],
+}
+
+/// An end of the table where a mode still moves ([`OPEN_END`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OpenEnd {
+    /// The end node's position y [m]
+    pub position: f64,
+    /// The mode.
+    pub mode: String,
+    /// Its amplitude there over its largest along the deck [-] (`max(|p|, |h|, |b alpha|)`).
+    pub ratio: f64,
+}
+
+/// What [`import_csv`] did: the separator it read, lines it moved, the span the nodes cover, each
+/// mode's kind, ends where modes still move, and the segments from a width column; `lines` says
+/// it in words.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ImportReport {
+    /// How the cells were split: `commas`, `semicolons, decimal commas` or `tabs, decimal commas`.
+    pub separator: String,
+    /// Lines moved by the sort along the deck.
+    pub reordered: Vec<ReorderedLine>,
+    /// First and last node positions y [m]
+    pub span: [f64; 2],
+    /// Nodes read.
+    pub nodes: usize,
+    /// The modes, in the header's order.
+    pub modes: Vec<ImportedMode>,
+    /// Ends where a mode still moves.
+    pub open_ends: Vec<OpenEnd>,
+    /// Width segments made from the `width` column.
+    pub segments: usize,
+    /// The report in words, one line each.
+    pub lines: Vec<String>,
+}
+
+impl ImportReport {
+    fn of(m: &ModalModel, reordered: Vec<ReorderedLine>, separator: Separator) -> ImportReport {
+        let b = m.width / 2.0;
+        let (first, last) = (m.positions[0], m.positions[m.positions.len() - 1]);
+        let mut modes = Vec::new();
+        let mut open_ends = Vec::new();
+        for mode in &m.modes {
+            let amp = |i: usize| [mode.lateral[i].abs(), mode.vertical[i].abs(), (b * mode.torsion[i]).abs()];
+            let mut sums = [0.0; 3];
+            let mut largest = 0.0_f64;
+            for i in 0..m.positions.len() {
+                let a = amp(i);
+                for k in 0..3 {
+                    sums[k] += a[k] * a[k];
+                }
+                largest = largest.max(a[0].max(a[1]).max(a[2]));
+            }
+            let total: f64 = sums.iter().sum();
+            let shares = if total > 0.0 { sums.map(|x| x / total) } else { [0.0; 3] };
+            let kind = match shares.iter().position(|&x| x >= KIND_SHARE) {
+                Some(0) => "lateral",
+                Some(1) => "vertical",
+                Some(2) => "torsion",
+                _ => "mixed",
+            };
+            modes.push(ImportedMode { name: mode.name.clone(), kind: kind.into(), shares });
+            for (i, y) in [(0, first), (m.positions.len() - 1, last)] {
+                let a = amp(i);
+                let ratio = if largest > 0.0 { a[0].max(a[1]).max(a[2]) / largest } else { 0.0 };
+                if ratio > OPEN_END {
+                    open_ends.push(OpenEnd { position: y, mode: mode.name.clone(), ratio });
+                }
+            }
+        }
+        let segments = m.segments.len();
+        let mut lines = vec![format!(
+            "{} nodes from y = {} to {} m ({} m covered), cells split at {}",
+            m.positions.len(),
+            num(first),
+            num(last),
+            num(last - first),
+            separator.name()
+        )];
+        if reordered.is_empty() {
+            lines.push("the lines were in order along the deck".into());
+        } else {
+            let which: Vec<String> = reordered.iter().take(6).map(|r| format!("line {} (y = {} m)", r.line, num(r.position))).collect();
+            lines.push(format!(
+                "{} line(s) out of order along the deck were moved into place: {}{}; check a mistyped coordinate",
+                reordered.len(),
+                which.join(", "),
+                if reordered.len() > 6 { ", ..." } else { "" }
+            ));
+        }
+        for md in &modes {
+            lines.push(format!(
+                "mode {}: {} (shares lateral {:.0} %, vertical {:.0} %, torsion {:.0} % of the squared amplitude, torsion as b alpha)",
+                md.name,
+                md.kind,
+                100.0 * md.shares[0],
+                100.0 * md.shares[1],
+                100.0 * md.shares[2]
+            ));
+        }
+        for o in &open_ends {
+            lines.push(format!(
+                "mode {} still moves at the end node y = {} m ({:.0} % of its largest amplitude): the table may stop short of a support there",
+                o.mode,
+                num(o.position),
+                100.0 * o.ratio
+            ));
+        }
+        if segments > 0 {
+            lines.push(format!("{segments} width segment(s) from the {WIDTH_COLUMN} column"));
+        }
+        ImportReport { separator: separator.name().into(), reordered, span: [first, last], nodes: m.positions.len(), modes, open_ends, segments, lines }
+    }
+}
+
+/// How a node table's cells split: as derivative tables (commas, semicolons, tabs or spaces), or
+/// at semicolons (tabs) only with decimal commas, chosen by the header.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Separator {
+    Plain,
+    Semicolons,
+    Tabs,
+}
+
+impl Separator {
+    /// The header (first line that is neither empty nor a `#` comment) decides.
+    fn of(csv: &str) -> Separator {
+        let header = csv.lines().find(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#')).unwrap_or("");
+        if header.contains(';') {
+            Separator::Semicolons
+        } else if header.contains('\t') {
+            Separator::Tabs
+        } else {
+            Separator::Plain
+        }
+    }
+
+    fn split(self, line: &str) -> Vec<&str> {
+        match self {
+            Separator::Plain => crate::aero::table::split_cells(line),
+            Separator::Semicolons => line.split(';').map(str::trim).collect(),
+            Separator::Tabs => line.split('\t').map(str::trim).collect(),
+        }
+    }
+
+    /// A cell's number: with a decimal comma read as a point where cells split at semicolons or tabs.
+    fn number(self, cell: &str) -> Option<f64> {
+        let text = match self {
+            Separator::Plain => cell.to_string(),
+            _ => cell.replace(',', "."),
+        };
+        text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Separator::Plain => "commas (or semicolons, tabs, spaces)",
+            Separator::Semicolons => "semicolons, decimal commas read",
+            Separator::Tabs => "tabs, decimal commas read",
+        }
+    }
+
+    fn not_a_number(self) -> String {
+        format!("must be a finite number (cells split at {})", self.name())
+    }
+}
+
+/// Indices of the fewest rows whose removal leaves `y` strictly increasing: the complement of a
+/// longest strictly increasing subsequence (patience sorting, O(n log n)).
+fn out_of_order(y: &[f64]) -> Vec<usize> {
+    let mut tails: Vec<usize> = Vec::new(); // index of the last element of the best run of each length
+    let mut before: Vec<Option<usize>> = vec![None; y.len()];
+    for i in 0..y.len() {
+        let k = tails.partition_point(|&t| y[t] < y[i]);
+        before[i] = k.checked_sub(1).map(|j| tails[j]);
+        if k == tails.len() {
+            tails.push(i);
+        } else {
+            tails[k] = i;
+        }
+    }
+    let mut kept = vec![false; y.len()];
+    let mut at = tails.last().copied();
+    while let Some(i) = at {
+        kept[i] = true;
+        at = before[i];
+    }
+    (0..y.len()).filter(|&i| !kept[i]).collect()
+}
+
+/// Segments of their own width from a width per node (the element from node i to i+1 has the
+/// width of node i): runs of equal width that differ from the model's `width`.
+fn width_segments(positions: &[f64], widths: &[f64], width: f64) -> Vec<WidthSegment> {
+    let mut out: Vec<WidthSegment> = Vec::new();
+    for i in 0..positions.len().saturating_sub(1) {
+        let w = widths[i];
+        if w == width {
+            continue;
+        }
+        match out.last_mut() {
+            Some(s) if s.width == w && s.to == positions[i] => s.to = positions[i + 1],
+            _ => out.push(WidthSegment { from: positions[i], to: positions[i + 1], width: w }),
+        }
+    }
+    out
 }

@@ -18,7 +18,7 @@ const DEFAULT_PRESET = 'seed-plate';
 
 // `preset`: the example the form was loaded from (null for a file or a link); `edited`: the user
 // has changed the model since, so it is theirs (no longer named or described as the example).
-const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null };
+const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null, follow: null, followReset: null };
 
 // ---------------------------------------------------------------- messages
 
@@ -53,6 +53,18 @@ function showWarnings(list) {
   }
   el.append(h, ul);
   el.hidden = false;
+}
+
+/**
+ * Notes of the run (normal behaviour the core files as `notes`, not `warnings`: a damped branch
+ * turning overdamped, a table extrapolated away from the critical point): shown quietly, folded.
+ */
+function showNotes(list) {
+  const el = $('notes');
+  const n = list?.length ?? 0;
+  el.hidden = n === 0;
+  el.querySelector('summary').textContent = n === 1 ? 'Note on the run (normal behaviour, not a problem)' : `${n} notes on the run (normal behaviour, not a problem)`;
+  el.querySelector('ul').replaceChildren(...(list ?? []).map((t) => Object.assign(document.createElement('li'), { textContent: t })));
 }
 
 /** Show input problems next to their fields, the rest (and a summary) in the error area. */
@@ -269,6 +281,8 @@ function loadModel(model, { description = '', preset = null } = {}) {
   if (state.running) cancelRun();
   else state.runId++;
   form.load(model);
+  state.follow = null;
+  state.followReset = null;
   state.preset = preset;
   state.edited = false;
   $('preset-description').textContent = description || model?.description || '';
@@ -338,6 +352,11 @@ async function runAnalysis({ reveal = false } = {}) {
       setStatus(`Wind speed sweep: ${Math.round(f * 100)} %`);
     });
     if (id !== state.runId) return;
+    if (followedModesMoved(model, out.run.modes)) {
+      // Run again on the default modes (the `finally` below starts it; the state stays running).
+      liveWanted = true;
+      return;
+    }
     state.model = model;
     state.modes = out.modes;
     state.result = out.run;
@@ -375,6 +394,51 @@ async function runAnalysis({ reveal = false } = {}) {
   }
 }
 
+// ---------------------------------------------------------------- followed modes
+
+/**
+ * `analysis.modes` names a deck's modes by number, and a number names another mode once the
+ * structure changes (the seed plate made a box girder: its mode 4 is no longer torsion 1). The
+ * page keeps the shapes a list named when it was first run (`state.follow`: {list, shapes}); a
+ * later run of the same list that finds other shapes at those numbers returns the field to the
+ * default (heave and torsion modes up to the first torsion) and runs again, and the result says
+ * why (`state.followReset`: {list, was, now}). Typing in the field starts a new list.
+ */
+function followedModesMoved(model, modes) {
+  const list = model.deck && Array.isArray(model.analysis?.modes) && model.analysis.modes.every(Number.isInteger) ? model.analysis.modes : null;
+  if (!list) return false;
+  const shapes = list.map((n) => modes.find((m) => m.number === n)?.shape ?? null);
+  const f = state.follow;
+  if (!f || f.list.join() !== list.join()) {
+    state.follow = { list, shapes };
+    return false;
+  }
+  if (f.shapes.every((s, i) => s === shapes[i])) return false;
+  const input = document.querySelector('[name="analysis.modes"]');
+  input.value = '';
+  input.dispatchEvent(new Event('input', { bubbles: true }));
+  state.follow = null;
+  state.followReset = { list, was: f.shapes, now: shapes };
+  return true;
+}
+
+/** Which modes the run followed, and why those: listed, the default, or the default after a reset. */
+function renderFollowed(r, model) {
+  $('followed-modes').textContent = r.flutter.branches.map((b) => (b.shape && b.shape !== String(b.mode) ? `${b.mode} (${b.shape})` : String(b.mode))).join(', ') || '—';
+  const listed = Array.isArray(model.analysis?.modes) && model.analysis.modes.length > 0;
+  const reset = state.followReset;
+  let why;
+  if (model.section) why = "the section's own degrees of freedom";
+  else if (listed) why = 'as listed in Modes followed';
+  else if (model.modal) why = 'the default: every mode of the modal model';
+  else why = 'the default: the heave and torsion modes up to the first torsion mode';
+  if (reset && !listed && model.deck) {
+    const moved = reset.list.map((n, i) => (reset.was[i] !== reset.now[i] ? `mode ${n} is now ${reset.now[i] ?? 'not computed'} (was ${reset.was[i]})` : null)).filter(Boolean);
+    why += `; Modes followed (${reset.list.join(', ')}) returned to the default because the structure changed: ${moved.join(', ')}`;
+  }
+  $('followed-why').textContent = `(${why})`;
+}
+
 let liveWanted = false;
 /**
  * A slider moved: run the model now, or, while a run is in flight, once it ends (the newest
@@ -410,6 +474,7 @@ function clearResults() {
   teach?.afterClear();
   bridge?.afterClear();
   showWarnings([]);
+  showNotes([]);
   document.body.dataset.run = 'none';
 }
 
@@ -463,6 +528,8 @@ function render() {
   $('unknowns').textContent = String(r.unknowns);
   $('elapsed').textContent = `${formatValue(r.elapsed_ms / 1000, 3)} s`;
   showWarnings(r.warnings);
+  showNotes(r.notes);
+  renderFollowed(r, model);
   renderModes(r.modes, f.branches.map((b) => b.mode));
   renderPlots();
   $('export-csv').disabled = f.branches.length === 0;
@@ -622,6 +689,8 @@ function snapshot() {
 function restore(s) {
   if (state.running) cancelRun();
   form.load(s.formModel);
+  state.follow = null;
+  state.followReset = null;
   state.preset = s.preset;
   state.edited = s.edited;
   $('preset').value = s.selector;
@@ -757,6 +826,13 @@ async function main() {
     }
   });
   $('shape-select').addEventListener('change', drawShape);
+  // A list typed in Modes followed is the user's: its shapes are recorded on its next run.
+  $('model-form').addEventListener('input', (ev) => {
+    if (ev.target.name === 'analysis.modes' && ev.isTrusted) {
+      state.follow = null;
+      state.followReset = null;
+    }
+  });
   setupModal({
     sf,
     engine,

@@ -36,7 +36,8 @@ const MODE_KEYS = ['name', ...MODE_NUMBERS.map((n) => n[0]), ...COMPONENTS.map((
 export function parseProperties(text, fields) {
   const rows = [];
   for (const [i, line] of text.split(/\r?\n/).entries()) {
-    const cells = (/[,;\t]/.test(line) ? line.split(/[,;\t]/) : line.split(/\s+/)).map((c) => c.trim()).filter(Boolean);
+    // A line with semicolons (a European export) splits there only, so `0,1` is a decimal comma.
+    const cells = (/;/.test(line) ? line.split(/[;\t]/) : /[,\t]/.test(line) ? line.split(/[,\t]/) : line.split(/\s+/)).map((c) => c.trim()).filter(Boolean);
     if (cells.length === 0 || line.trim().startsWith('#') || /^name$/i.test(cells[0])) continue;
     const [name, ...numbers] = cells;
     const row = { name };
@@ -84,6 +85,10 @@ export class ModalEditor {
     this.positions = this.item(container, 'modal.positions', 'Node positions y along the span (increasing)', 'm', {
       textarea: true,
       placeholder: '0, 406, 812, 1218, 1624',
+    });
+    this.segments = this.item(container, 'modal.segments', 'Width segments: from, to, width [m] per line (stretches, node to node, whose width is not B)', '', {
+      textarea: true,
+      placeholder: 'absent: width B all along; e.g.\n0, 500, 31\n500, 1624, 29.5',
     });
     this.list = el('div', { className: 'modal-modes' });
     this.modesError = this.errorFor('modal.modes');
@@ -185,11 +190,15 @@ export class ModalEditor {
   load(m) {
     const modal = m?.modal && typeof m.modal === 'object' ? m.modal : {};
     this.positions.input.value = showList(modal.positions);
+    const segs = Array.isArray(modal.segments) ? modal.segments : [];
+    this.segments.input.value = segs.map((g) => [g?.from, g?.to, g?.width].map(String).join(', ')).join('\n');
+    this.segments.input.rows = Math.max(2, segs.length);
     this.setModes(Array.isArray(modal.modes) ? modal.modes : []);
     if (m?.modal) {
       this.onLoad?.(modal);
       delete modal.positions;
       delete modal.modes;
+      delete modal.segments;
     }
   }
 
@@ -219,6 +228,8 @@ export class ModalEditor {
     if (!model.modal || typeof model.modal !== 'object') model.modal = {};
     const positions = readList(this.positions.input.value, 'modal.positions', errors);
     if (positions !== undefined) model.modal.positions = positions;
+    const segments = readSegments(this.segments.input.value, errors);
+    if (segments.length) model.modal.segments = segments;
     model.modal.modes = this.readModes(errors);
   }
 
@@ -236,7 +247,7 @@ export class ModalEditor {
   /** Show `{field, value, message}` at the input that holds it; false when it is not the editor's. */
   showError(e) {
     const path = String(e.field || '');
-    if (!path.startsWith('modal.positions') && !path.startsWith('modal.modes')) return false;
+    if (!path.startsWith('modal.positions') && !path.startsWith('modal.modes') && !path.startsWith('modal.segments')) return false;
     const within = (p) => path === p || path.startsWith(`${p}[`) || path.startsWith(`${p}.`);
     const it = this.items.filter((x) => within(x.path)).sort((a, b) => b.path.length - a.path.length)[0];
     const j = path.match(/^modal\.modes\[(\d+)\]/)?.[1];
@@ -253,6 +264,20 @@ export class ModalEditor {
     }
     return true;
   }
+}
+
+/** Width segments, one `from, to, width` per line, as `modal.segments`; bad lines go to `errors` (`modal.segments[1]`). */
+function readSegments(text, errors) {
+  const out = [];
+  for (const line of String(text ?? '').split(/\r?\n/)) {
+    if (!line.trim()) continue;
+    const i = out.length;
+    const { values, bad } = parseList(line);
+    if (bad.length) errors.push({ field: `modal.segments[${i}]`, message: `“${bad[0].text}” ${bad[0].error}` });
+    else if (values.length !== 3) errors.push({ field: `modal.segments[${i}]`, message: `“${line.trim()}” must be three numbers: from, to, width [m]` });
+    out.push({ from: values[0], to: values[1], width: values[2] });
+  }
+  return out;
 }
 
 const labelled = (text, control) => el('label', { className: 'block' }, `${text} `, control);
@@ -290,7 +315,8 @@ export function setupModal({ sf, engine, form, fields, container, editorContaine
   const note = el('p', {
     className: 'muted small',
     text:
-      'Node table: first column the coordinate along the deck [m], then MODE:ux … MODE:rz in the FE axes. ' +
+      'Node table: first column the coordinate along the deck [m], then MODE:ux … MODE:rz in the FE axes, and optionally a column “width” (the deck width [m] from that node to the next). ' +
+      'Commas, or semicolons with decimal commas (a European export). Lines out of order are sorted, and the import says which. ' +
       'Mode table: name, frequency [Hz], generalised mass [kg], optional damping ratio. The axes are chosen once and saved in the model; ' +
       'the modes are loaded into the form (Modal model tab) and run.',
   });
@@ -315,6 +341,20 @@ export function setupModal({ sf, engine, form, fields, container, editorContaine
     problem.textContent = text;
     problem.hidden = !text;
   };
+  // What the last import did (lines moved, span, kinds, open ends, segments): the core's words.
+  const done = el('div', { className: 'import-report', id: 'modal-report', 'data-testid': 'modal-report', role: 'status', hidden: true });
+  const showReport = (r) => {
+    done.replaceChildren();
+    done.hidden = !r;
+    if (!r) return;
+    done.append(el('p', { text: 'The import:' }));
+    const ul = el('ul');
+    for (const line of r.lines) {
+      const attention = /out of order|stop short/.test(line);
+      ul.append(el('li', { text: line, className: attention ? 'warning-text' : '' }));
+    }
+    done.append(ul);
+  };
   container.append(
     h,
     note,
@@ -327,6 +367,7 @@ export function setupModal({ sf, engine, form, fields, container, editorContaine
     axesRow,
     importButton,
     exportButton,
+    done,
   );
   const pick = (id) => container.querySelector(`#${id}`);
   // A loaded model's axes (and width) are the next import's: chosen once, saved in the model.
@@ -354,10 +395,12 @@ export function setupModal({ sf, engine, form, fields, container, editorContaine
       const bad = [];
       const w = readNumber(width.value, { quantity: fields.quantity('modal.width'), optional: fields.optional('modal.width') }, 'modal.width', bad);
       if (bad.length) throw new Error(`${bad[0].field}: ${bad[0].message}`);
-      const modal = JSON.parse(sf.importModalCsv(csv.value, JSON.stringify(parseProperties(props.value, fields)), JSON.stringify(mapping), w));
+      const { model: modal, report: what } = JSON.parse(sf.importModalCsv(csv.value, JSON.stringify(parseProperties(props.value, fields)), JSON.stringify(mapping), w));
       report('');
+      showReport(what);
       open({ ...baseModel(), modal });
     } catch (e) {
+      showReport(null);
       report(`Modal import: ${message(e)}`);
     }
   });
