@@ -339,8 +339,8 @@ impl Track {
         self.messages(false)
     }
 
-    /// The branch's notes: its routine losses (see [`Track::is_routine`]), in the words of
-    /// [`Track::warnings`].
+    /// The branch's notes: its routine losses (see [`Track::is_routine`]) and the solves that
+    /// failed just before them, in the words of [`Track::warnings`].
     fn notes(&self) -> Vec<String> {
         self.messages(true)
     }
@@ -386,17 +386,27 @@ impl Track {
                 }
             });
         }
-        if routine {
-            return out;
-        }
+        // Failed solves between a damped last own point and the routine loss right after it are
+        // the approach of the two roots to the real axis (they are close there, so the iteration
+        // converges slowly): part of that loss, a note with it.
+        let approach = |u: f64| {
+            self.losses.iter().any(|l| match l.reason {
+                LossReason::NonOscillatory(at) => Track::is_routine(l) && l.since < u && u < at,
+                LossReason::Jumped(_) => false,
+            })
+        };
         let other: Vec<&(f64, PointFailure)> =
-            self.failures.iter().filter(|(_, f)| *f != PointFailure::LostFrequency).collect();
+            self.failures.iter().filter(|(u, f)| *f != PointFailure::LostFrequency && approach(*u) == routine).collect();
         if let Some((u, f)) = other.first() {
             out.push(format!(
-                "branch of mode {mode}: no converged point at {} wind speed(s), the first at U = {u:.3} m/s ({})",
+                "branch of mode {mode}: no converged point at {} wind speed(s), the first at U = {u:.3} m/s ({}){}",
                 other.len(),
-                f.reason()
+                f.reason(),
+                if routine { ", as its damped roots approach the real axis before it turns overdamped" } else { "" }
             ));
+        }
+        if routine {
+            return out;
         }
         if let Some(u) = self.uncertain.first() {
             out.push(format!(
