@@ -1,7 +1,7 @@
 // Numbers as engineers type them, with the unit of the field they go in.
 //
 // Accepted: `3.5e10`, `1/6`, `-0.2`, a decimal comma (`2,5`: a field holds one number, so the comma
-// cannot separate a list; `1,500` is refused as ambiguous), a unit after the number when it
+// cannot separate a list; `1,500` is refused as ambiguous, naming 1500 and 1.5; `0,278` is a decimal comma), a unit after the number when it
 // measures the field's quantity (`300 m`, `35 GPa`, `2.5 t/m3`, `0.5 %` for a damping ratio) and
 // the prefix shorthand G, T, k, u, µ, n touching the number (`35G`, `2.5k`). `m` and `M` are
 // never prefixes: `300 m` is 300 metres, not 0.3.
@@ -87,7 +87,12 @@ export function parseNumber(text, quantity = null) {
   // A decimal comma: one comma between digits, no point, not three digits after it (1,500).
   const comma = t.match(/^([+-]?\d+),(\d+)(.*)$/);
   if (comma && !t.includes('.')) {
-    if (comma[2].length === 3 && !/[eE]/.test(comma[3])) return { error: 'is ambiguous: write 1500 or 1.5 (a comma may be a decimal comma or a thousands separator)' };
+    // Ambiguous only where the comma could group thousands: 1 to 3 digits before it, not led
+    // by a zero (`0,278` is a decimal comma), and three after. The message gives both readings.
+    if (comma[2].length === 3 && /^[+-]?[1-9]\d{0,2}$/.test(comma[1]) && !/[eE]/.test(comma[3])) {
+      const rest = comma[3];
+      return { error: `is ambiguous: write ${comma[1]}${comma[2]}${rest} or ${comma[1]}.${comma[2]}${rest} (a comma may be a decimal comma or a thousands separator)` };
+    }
     t = `${comma[1]}.${comma[2]}${comma[3]}`;
   }
   let m = t.match(FRACTION);
