@@ -266,9 +266,16 @@ fn base_value(base: &Value, vary: &str) -> Result<f64> {
                 }
                 return Err(bad("the model has no section".into()));
             }
-            let known: Vec<&str> = defaults().map(|(p, _)| p).collect();
+            // Only the defaults this model could take (their parent is in it): not a section's on a deck.
+            let applies = |p: &str| match p.rsplit_once('.') {
+                None => true,
+                Some(("wind_speed", _)) => true,
+                Some(("mesh", _)) => base.get("deck").is_some(),
+                Some((parent, _)) => steps_of(parent).and_then(|st| get(base, &st).cloned()).is_some_and(|v| !v.is_null()),
+            };
+            let known: Vec<&str> = defaults().map(|(p, _)| p).filter(|p| applies(p)).collect();
             Err(bad(format!(
-                "names no numeric field of the model (absent fields may be varied only where documented defaults exist: {})",
+                "names no numeric field of this model: vary a number it holds, or one of the fields it may leave out (they have defaults): {}",
                 known.join(", ")
             )))
         }

@@ -123,6 +123,7 @@ function modelChanged() {
     writeHash();
     // A pasted table (or a changed source) is shown back before running.
     const { model, errors } = form.toModel();
+    teach?.modelEdited();
     if (!errors.length) updateSizeWarning(model);
     if (!errors.length && !$('plots-card').hidden) drawDerivatives(model);
   }, 250);

@@ -20,7 +20,11 @@ export function setupCompare(ctx) {
     if (!state.result) return;
     compare.baseline = { model: structuredClone(state.model), result: structuredClone(state.result) };
     $('unpin-baseline').hidden = false;
-    $('baseline-status').textContent = `Baseline pinned: U_F = ${fmt(state.result.flutter.critical_wind_speed, 5)} m/s. Change the model and run again to compare.`;
+    const f = state.result.flutter;
+    // A run without flutter has no U_F to quote: it says so, with the range swept.
+    const to = f.branches[0]?.wind_speed?.at(-1);
+    const what = f.critical_wind_speed != null ? `U_F = ${fmt(f.critical_wind_speed, 5)} m/s` : `no flutter${to != null ? ` up to ${fmt(to, 5)} m/s` : ' in range'}`;
+    $('baseline-status').textContent = `Baseline pinned: ${what}. Change the model and run again to compare.`;
     ctx.rerender();
   });
   $('unpin-baseline').addEventListener('click', () => {

@@ -27,6 +27,8 @@ export function setupTeach(ctx) {
     flutterData: (f) => compare.flutterData(f),
     animateMode: (n) => anim.animateMode(n),
     syncSliders: () => sliders.sync(),
+    /** After an edit: the study's field list shows the values now and drops what no longer applies. */
+    modelEdited: () => study.refreshFields({ edited: true }),
     afterRender() {
       compare.afterRender();
       working.afterRender();

@@ -23,12 +23,18 @@ export function setupStudy(ctx) {
     $('study-error').replaceChildren();
   };
 
-  const unitOf = (path) => fields.unit(path);
+  const unitOf = (path) => fields.unit(path.replace(/\[\d+\]/g, ''));
 
-  /** Fill the field select from the model's numeric fields and the preset's suggested studies. */
-  function refreshStudyFields() {
+  /**
+   * Fill the field select from the model's numeric fields (with their values now) and the
+   * preset's suggested studies that still apply (their field is in the model: a plate made a
+   * cross-section has no deck.thickness). `edited`: called after an edit, so From and To keep
+   * what the user typed while the same field stays chosen.
+   */
+  function refreshStudyFields({ edited = false } = {}) {
     const sel = $('study-field');
     const keep = sel.value;
+    const keepVary = studyVary();
     sel.replaceChildren();
     const { model } = form.toModel();
     const preset = ctx.preset();
@@ -38,6 +44,8 @@ export function setupStudy(ctx) {
     } catch {
       suggested = [];
     }
+    const present = new Set(numericPaths(model).map(([p]) => p));
+    suggested = suggested.filter((s) => present.has(s.vary));
     study.suggested = suggested;
     if (suggested.length) {
       const g = el('optgroup', { label: 'Suggested for this example' });
@@ -50,7 +58,7 @@ export function setupStudy(ctx) {
     for (const [path, v] of numericPaths(model).filter(([p]) => !perNode.test(p))) g.append(new Option(`${path} (now ${fmt(v, 5)}${unitOf(path) ? ' ' + unitOf(path) : ''})`, `field:${path}`));
     sel.append(g);
     if ([...sel.options].some((o) => o.value === keep)) sel.value = keep;
-    studyFieldChanged();
+    if (!edited || studyVary() !== keepVary) studyFieldChanged();
   }
 
   function studyFieldChanged() {
@@ -89,8 +97,10 @@ export function setupStudy(ctx) {
       return;
     }
     const vary = studyVary();
-    const from = parseNumber($('study-from').value);
-    const to = parseNumber($('study-to').value);
+    // With the field's unit, as the form reads it (`200 m` for deck.span).
+    const quantity = vary ? fields.quantity(vary.replace(/\[\d+\]/g, '')) : null;
+    const from = parseNumber($('study-from').value, quantity);
+    const to = parseNumber($('study-to').value, quantity);
     const steps = parseInteger($('study-steps').value);
     const bad = [];
     if (!vary) bad.push('Field: choose a field to vary');
