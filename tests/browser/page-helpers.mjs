@@ -16,11 +16,16 @@ export function nativeBinary() {
   return path.join(path.resolve(root, process.env.CARGO_TARGET_DIR || 'target'), 'release', 'stripflutter');
 }
 
-/** Open the page (optionally with a `#model=` hash) and wait until the page and wasm are ready. */
-export async function open(page, url, hash = '') {
+/**
+ * Open the page (optionally with a `#model=` hash) and wait until the page and wasm are ready;
+ * `all`: show every part of the workspace (its "All" tab), as the page was before issue 24.
+ */
+export async function open(page, url, hash = '', { all = true } = {}) {
   await page.goto(url + hash);
   await page.waitForSelector('body[data-page="ready"]');
   await page.waitForSelector('body[data-wasm="ready"]');
+  // Tests written before the workspace (issue 24) reach every input: the "All" view.
+  if (all) await page.evaluate(() => window.stripflutter.workspace.show('all'));
 }
 
 /** Wait for the current run to end; its final state (`done`, `error`, `invalid`, `cancelled`). */

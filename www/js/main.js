@@ -13,6 +13,7 @@ import { $ } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
 import { setupBridge } from './bridge/tab.js';
+import { setupWorkspace } from './workspace.js';
 
 const DEFAULT_PRESET = 'seed-plate';
 
@@ -80,6 +81,8 @@ function showFieldErrors(errors) {
     ul.append(li);
   }
   showError('', { html: [p, ul] });
+  // The first problem's part of the workspace is shown, so its input can take the focus.
+  workspace?.reveal(document.querySelector('#workspace .invalid, #workspace [aria-invalid=true]'));
   form.focusFirstError();
 }
 
@@ -96,6 +99,7 @@ let plots;
 let teach = null;
 let section = null;
 let bridge = null;
+let workspace = null;
 
 engine.on('restarted', (message) => {
   // A call in flight has its own rejection shown; this covers a crash between calls.
@@ -423,6 +427,19 @@ function followedModesMoved(model, modes) {
   return true;
 }
 
+/** The compact result under Run (shown on phones): U_F, f_F and a link to the plots. */
+function renderResultLine(r, model) {
+  const f = r.flutter;
+  const line = $('result-line');
+  const to = model.wind_speed?.to ?? fields.defaultValue('wind_speed.to');
+  const speed = f.critical_wind_speed != null ? `U_F = ${formatValue(f.critical_wind_speed, 5)} m/s${f.critical_source === 'upper_bound' ? ' (at most)' : ''}` : `no flutter up to ${to} m/s`;
+  const freq = f.critical_frequency_hz != null ? ` · f_F = ${formatValue(f.critical_frequency_hz, 4)} Hz` : '';
+  const link = Object.assign(document.createElement('a'), { href: '#plots-card', textContent: 'plots' });
+  link.dataset.testid = 'result-line-plots';
+  line.replaceChildren(`${speed}${freq}${r.warnings?.length ? ' · see the warnings' : ''} · `, link);
+  line.hidden = false;
+}
+
 /** Which modes the run followed, and why those: listed, the default, or the default after a reset. */
 function renderFollowed(r, model) {
   $('followed-modes').textContent = r.flutter.branches.map((b) => (b.shape && b.shape !== String(b.mode) ? `${b.mode} (${b.shape})` : String(b.mode))).join(', ') || '—';
@@ -476,6 +493,7 @@ function clearResults() {
   bridge?.afterClear();
   showWarnings([]);
   showNotes([]);
+  $('result-line').hidden = true;
   document.body.dataset.run = 'none';
 }
 
@@ -530,6 +548,7 @@ function render() {
   $('elapsed').textContent = `${formatValue(r.elapsed_ms / 1000, 3)} s`;
   showWarnings(r.warnings);
   showNotes(r.notes);
+  renderResultLine(r, model);
   renderFollowed(r, model);
   renderModes(r.modes, f.branches.map((b) => b.mode));
   renderPlots();
@@ -768,6 +787,7 @@ async function selfCheck() {
 async function main() {
   await init({ module_or_path: await wasmModule });
   fields = new FieldTable(sf.fields());
+  workspace = setupWorkspace($('workspace'));
   form = new ModelForm($('model-form'), fields, () => modelChanged());
   section = setupSection({ sf, form, fields, state });
   plots = new Plots(sf, $('plots-card'), () => modelFileName());
@@ -793,6 +813,11 @@ async function main() {
     makeEngine: () => new Engine({ module: wasmModule, url: workerUrl(), name: 'bridge' }),
   });
   registerOffline();
+  // A long example description is two lines until clicked (the page's height is the model's).
+  const description = $('preset-description');
+  description.classList.add('clamped');
+  description.title = 'Click to show the whole description';
+  description.addEventListener('click', () => description.classList.toggle('clamped'));
   const sel = $('preset');
   for (const name of sf.exampleNames()) {
     const text = sf.example(name);
@@ -947,6 +972,9 @@ window.stripflutter = {
   },
   get bridge() {
     return bridge;
+  },
+  get workspace() {
+    return workspace;
   },
   state,
   branchesCsv,

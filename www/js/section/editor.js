@@ -103,6 +103,9 @@ export class SectionEditor {
       const name = row.cells[0].value.trim();
       return c === 0 ? `deck.materials.${name}` : `deck.materials.${name}.${cols[c].tpl.split('.').pop()}`;
     }, 'Add material');
+    // (six columns: the whole width of the editor, where the other tables sit side by side)
+    this.materials.el.classList.add('section-block-wide');
+    this.plates.el.classList.add('section-block-wide');
 
     // Not named `loaded_line`: the form's fields are named by their paths, and this is no form field.
     this.loaded = el('select', { id: 'section-loaded', name: 'section-loaded-node', 'data-testid': 'section-loaded' });
@@ -120,14 +123,19 @@ export class SectionEditor {
       el('figure', { className: 'section-figure' }, this.canvas, el('figcaption', {}, this.propsNote, this.props)),
       this.generalErrors,
       this.nodes.el,
+      // (beside the nodes on a wide workspace: the short table and the single inputs)
+      el(
+        'div',
+        { className: 'section-side' },
+        this.masses.el,
+        row('Loaded node (reference axis of the forces)', 'section-loaded', this.loaded),
+        row('Diaphragms', 'section-diaphragms', this.diaphragms),
+        this.diaphragmList,
+        row('Bearing nodes at y = 0', 'section-bearings-start', this.bearings[0].input),
+        row('Bearing nodes at y = L', 'section-bearings-end', this.bearings[1].input),
+      ),
       this.plates.el,
       this.materials.el,
-      this.masses.el,
-      row('Loaded node (reference axis of the forces)', 'section-loaded', this.loaded),
-      row('Diaphragms', 'section-diaphragms', this.diaphragms),
-      this.diaphragmList,
-      row('Bearing nodes at y = 0', 'section-bearings-start', this.bearings[0].input),
-      row('Bearing nodes at y = L', 'section-bearings-end', this.bearings[1].input),
     );
     this.errorsEl = new Map();
     root.addEventListener('input', () => this.refresh());
