@@ -133,6 +133,13 @@ pub fn example(name: &str) -> Option<String> {
     crate::model::examples::example(name).and_then(|v| serde_json::to_string_pretty(&v).ok())
 }
 
+/// The most spline unknowns a model may have (the validator's limit, [`crate::model::validate::Limits`]):
+/// the page's size warning says a model above it will be refused.
+#[wasm_bindgen(js_name = maxUnknowns)]
+pub fn max_unknowns() -> usize {
+    crate::model::validate::Limits::default().max_unknowns
+}
+
 /// Validate a model: `{model, warnings}` (the model with defaults filled in) or an error object.
 #[wasm_bindgen]
 pub fn validate(model_json: &str) -> Result<JsValue, JsValue> {

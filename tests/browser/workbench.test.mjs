@@ -149,3 +149,121 @@ test('a width per modal segment: in the modal form and from a width column', asy
   const bad = await page.evaluate(() => window.stripflutter.form.toModel().errors);
   assert.deepEqual(bad.map((e) => e.field), ['modal.segments[0]']);
 });
+
+test('the parameter study follows the model: units in From/To, values now in the list, no stale suggestion, no paragraph of paths', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  const option = (path) => page.evaluate((p) => [...document.querySelectorAll('#study-field option')].find((o) => o.value === `field:${p}`)?.textContent ?? null, path);
+  assert.equal(await option('deck.span'), 'deck.span (now 300 m)');
+  await page.locator('[name="deck.span"]').fill('250 m');
+  await page.waitForFunction(() => [...document.querySelectorAll('#study-field option')].some((o) => o.textContent === 'deck.span (now 250 m)'));
+  // From and To in metres, as the form reads them.
+  await page.getByTestId('study-field').selectOption('field:deck.span');
+  await page.getByTestId('study-from').fill('200 m');
+  await page.getByTestId('study-to').fill('0.3 km');
+  await page.getByTestId('study-steps').fill('2');
+  await page.getByTestId('study-run').click();
+  await page.waitForFunction(() => ['done', 'error', 'invalid'].includes(document.body.dataset.study));
+  assert.equal(await page.evaluate(() => document.body.dataset.study), 'done', await page.getByTestId('study-error').textContent());
+  const values = await page.evaluate(() => window.stripflutter.teach.study.result.points.map((p) => p.value));
+  assert.deepEqual(values, [200, 300]);
+  // The seed plate made a cross-section has no deck.thickness: its suggestion is not offered.
+  const suggested = async () => page.evaluate(() => [...document.querySelectorAll('#study-field optgroup:first-child option')].map((o) => o.textContent));
+  assert.ok((await suggested()).some((t) => t.startsWith('deck.thickness')));
+  await page.getByTestId('deck-kind').selectOption('section');
+  await page.waitForSelector('[data-testid=section-editor][data-properties=shown]');
+  await page.waitForFunction(() => ![...document.querySelectorAll('#study-field option')].some((o) => o.textContent.startsWith('deck.thickness')));
+  // And a field the model lacks is refused in one sentence, naming only what this model could vary.
+  const r = await page.evaluate(async () => {
+    const s = window.stripflutter;
+    try {
+      await s.studyEngine.call('study', [JSON.stringify(s.form.toModel().model), 'deck.thickness', 0.5, 1, 2]);
+      return null;
+    } catch (e) {
+      return e.fields?.map((f) => f.rule).join(' ') ?? e.message;
+    }
+  });
+  assert.match(r, /names no numeric field of this model/);
+  assert.doesNotMatch(r, /(?:^|[\s,(])(?:section|modal|towers)\./, r);
+});
+
+test('smaller defects: honest size warning, no stale Done in, no "Choose an example" under an error, pin without flutter, every error in one round and on leaving a field, 1,225, focus kept on Run', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  // 10 x 200: 4 x 11 x 203 = 8932 unknowns, above the validator's 6000: the warning says Run refuses it.
+  await page.locator('[name="mesh.strips"]').fill('10');
+  await page.locator('[name="mesh.sections"]').fill('200');
+  await page.waitForFunction(() => !document.getElementById('size-warning').hidden);
+  assert.equal(await page.getByTestId('size-warning').textContent(), 'Too large to run: 8932 unknowns, above the limit of 6000 (fewer strips or sections).');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'invalid');
+  assert.equal(await page.locator('#results-empty').isVisible(), false, '"Choose an example" under the error');
+  // Done in ... is cleared when another example is chosen.
+  await page.getByTestId('preset').selectOption('seed-plate');
+  await page.getByTestId('run').focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await waitRun(page), 'done');
+  assert.match(await page.getByTestId('run-status').textContent(), /^Done in/);
+  assert.equal(await page.evaluate(() => document.activeElement?.id), 'run', 'focus after Enter on Run');
+  await page.getByTestId('preset').selectOption('box-girder');
+  assert.equal(await page.getByTestId('run-status').textContent(), '');
+  // Pinning a run with no flutter says so, not "U_F = — m/s".
+  await page.getByTestId('preset').selectOption('seed-plate');
+  await page.locator('[name="wind_speed.to"]').fill('50');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  await page.getByTestId('pin-baseline').click();
+  assert.match(await page.locator('#baseline-status').textContent(), /^Baseline pinned: no flutter up to 50 m\/s\./);
+  // Every error in one round: a required field left empty (the page's) and a negative density (the engine's).
+  await page.locator('[name="deck.thickness"]').fill('');
+  await page.locator('[name="deck.density"]').fill('-2500');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'invalid');
+  const listed = await page.getByTestId('error').textContent();
+  assert.match(listed, /2 inputs need attention/, listed);
+  assert.match(listed, /deck\.thickness/);
+  assert.match(listed, /deck\.density/);
+  // On leaving a field: its own problem at once, the engine's rule included.
+  await page.locator('[name="deck.width"]').fill('-40');
+  await page.locator('[name="deck.width"]').blur();
+  await page.waitForFunction(() => document.querySelector('[name="deck.width"]').getAttribute('aria-invalid') === 'true');
+  // 1,225 is read back both ways.
+  await page.locator('[name="air_density"]').fill('1,225');
+  await page.locator('[name="air_density"]').blur();
+  const err = await page.locator('#f-air_density-error, [data-path="air_density"] .field-error').first().textContent();
+  assert.match(err, /write 1225 or 1\.225/, err);
+});
+
+test('the layout: Kap Shui Mun with one part open fits in two screens at 1280 x 800; nothing wider than a 390 px phone; screenshots of every part', async ({ page, url }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await open(page, url, QUIET, { all: false });
+  await page.getByTestId('preset').selectOption('kap-shui-mun');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  const parts = ['deck', 'spans', 'towers', 'modal', 'wind', 'analysis'];
+  for (const part of parts) {
+    await page.getByTestId(`part-${part}`).click();
+    const h = await page.evaluate(() => document.documentElement.scrollHeight);
+    assert.ok(h <= 2 * 800, `${part}: ${h} px tall at 1280 x 800`);
+    await page.screenshot({ path: `test-output/workbench-1280x800-${part}.png`, fullPage: true });
+  }
+  // The results stay beside the editor: the summary is on screen with the deck part open.
+  await page.getByTestId('part-deck').click();
+  const box = await page.getByTestId('critical-branch').boundingBox();
+  assert.ok(box && box.x > 640 && box.y < 800, JSON.stringify(box));
+  // Mount points for the other open issues' panels.
+  assert.equal(await page.locator('#beam-deck-mount').count(), 1);
+  assert.equal(await page.locator('#buffeting-mount').count(), 1);
+  // A phone: no horizontal scrolling in any part; the compact result line under Run.
+  await page.setViewportSize({ width: 390, height: 844 });
+  for (const part of parts) {
+    await page.getByTestId(`part-${part}`).click();
+    const w = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(w <= 390, `${part}: ${w} px wide on a 390 px phone`);
+    await page.screenshot({ path: `test-output/workbench-390x844-${part}.png` });
+  }
+  assert.equal(await page.getByTestId('result-line').isVisible(), true);
+  assert.match(await page.getByTestId('result-line').textContent(), /no flutter up to 95 m\/s · plots$/);
+  const line = await page.getByTestId('result-line').boundingBox();
+  assert.ok(line.y < 844, `the result line at ${line.y} px`);
+});

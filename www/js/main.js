@@ -29,10 +29,13 @@ function showError(message, { html = null } = {}) {
   if (html) el.append(...html);
   else el.textContent = message;
   el.hidden = false;
+  // (not "Choose an example…" under it: the error says what to do)
+  $('results-empty').hidden = true;
 }
 function clearError() {
   $('error').hidden = true;
   $('error').replaceChildren();
+  $('results-empty').hidden = Boolean(state.result);
 }
 function setStatus(text) {
   $('run-status').textContent = text;
@@ -187,9 +190,16 @@ const INSTANCE_BYTES = 1.5e6;
 /** Show the size warning for `model` (with its numbers), or hide it when it does not apply. */
 function updateSizeWarning(model) {
   const cost = estimateCost(model);
-  const big = cost && (cost.seconds > WARN_SECONDS || cost.megabytes > WARN_MEGABYTES);
+  const limit = sf.maxUnknowns();
+  const refused = cost && cost.unknowns > limit;
+  const big = cost && (refused || cost.seconds > WARN_SECONDS || cost.megabytes > WARN_MEGABYTES);
   $('size-warning').hidden = !big;
-  $('size-warning').textContent = big ? `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.` : '';
+  // Above the validator's limit no estimate is given: the run will be refused.
+  $('size-warning').textContent = !big
+    ? ''
+    : refused
+      ? `Too large to run: ${cost.unknowns} unknowns, above the limit of ${limit} (fewer strips or sections).`
+      : `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.`;
 }
 
 /** Thresholds above which the page warns before a run (it still runs; Rust refuses past its limit). */
@@ -254,6 +264,47 @@ async function checkLoaded(source) {
   }
 }
 
+/**
+ * Every problem of the form in one round: the page's own (a number it cannot read, a required
+ * field left empty) and the engine's checks of the rest (a negative frequency), run on the
+ * main thread (validation is cheap). The engine's messages about fields the page already
+ * flagged (absent from the model it was given) are left out.
+ */
+function allErrors(model, pageErrors) {
+  const flagged = pageErrors.map((e) => e.field);
+  const covered = (field) => flagged.some((p) => field === p || field.startsWith(`${p}.`) || field.startsWith(`${p}[`));
+  // The flagged fields hold a stand-in (1) for the engine, so that a missing required field does
+  // not stop its checks of the others; what it says about them, or naming them, is left out.
+  const probe = structuredClone(model);
+  for (const p of flagged) {
+    if (!/^[a-z_]+(\.[a-z_]+)*$/.test(p)) continue;
+    const keys = p.split('.');
+    let o = probe;
+    for (const k of keys.slice(0, -1)) o = o[k] && typeof o[k] === 'object' ? o[k] : (o[k] = {});
+    o[keys.at(-1)] = 1;
+  }
+  const names = (f) => flagged.some((p) => String(f.rule ?? '').includes(p));
+  try {
+    sf.validate(JSON.stringify(probe));
+    return pageErrors;
+  } catch (e) {
+    const more = e?.kind === 'invalid' && Array.isArray(e.fields) ? e.fields.filter((f) => !names(f)).map((f) => ({ field: f.field, value: f.value, message: f.rule })) : [];
+    return [...pageErrors, ...more.filter((f) => !covered(f.field))];
+  }
+}
+
+/** The problems of the field `f` alone (leaving it): the page's reading and the engine's rules. */
+function checkField(f) {
+  const { model, errors } = form.toModel();
+  const mine = (list) => list.filter((e) => e.field === f.path || e.field.startsWith(`${f.path}.`) || e.field.startsWith(`${f.path}[`));
+  const found = mine(errors).length ? mine(errors) : mine(allErrors(model, errors));
+  f.err.replaceChildren();
+  f.err.hidden = true;
+  f.input.removeAttribute('aria-invalid');
+  f.el.classList.remove('invalid');
+  if (found.length) form.showErrors(found);
+}
+
 /** Seconds below which a model from a link runs on open (about what a user waits for a page). */
 const RUN_ON_OPEN_SECONDS = 1;
 
@@ -286,6 +337,7 @@ function loadModel(model, { description = '', preset = null } = {}) {
   if (state.running) cancelRun();
   else state.runId++;
   form.load(model);
+  setStatus('');
   state.follow = null;
   state.followReset = null;
   state.preset = preset;
@@ -330,6 +382,7 @@ function setRunning(on) {
 
 /** Run the model in the form; `reveal`: a Run press on a narrow screen scrolls to the results. */
 async function runAnalysis({ reveal = false } = {}) {
+  const fromRun = document.activeElement === $('run');
   liveWanted = false;
   undo = null;
   $('undo-load').hidden = true;
@@ -340,7 +393,7 @@ async function runAnalysis({ reveal = false } = {}) {
   const { model, errors } = form.toModel();
   if (errors.length) {
     clearResults();
-    showFieldErrors(errors);
+    showFieldErrors(allErrors(model, errors));
     document.body.dataset.run = 'invalid';
     return;
   }
@@ -391,6 +444,8 @@ async function runAnalysis({ reveal = false } = {}) {
   } finally {
     if (id === state.runId) {
       setRunning(false);
+      // Run was disabled while it ran, which drops the focus to <body>: give it back.
+      if (fromRun && (document.activeElement === document.body || document.activeElement === null)) $('run').focus();
       if (liveWanted) {
         liveWanted = false;
         runAnalysis();
@@ -852,6 +907,11 @@ async function main() {
     }
   });
   $('shape-select').addEventListener('change', drawShape);
+  // A field's problems are shown on leaving it, not only on Run.
+  $('model-form').addEventListener('change', (ev) => {
+    const f = ev.target?.name && form.fieldFor(ev.target.name);
+    if (f && f.input === ev.target && !state.running) checkField(f);
+  });
   // A list typed in Modes followed is the user's: its shapes are recorded on its next run.
   $('model-form').addEventListener('input', (ev) => {
     if (ev.target.name === 'analysis.modes' && ev.isTrusted) {
