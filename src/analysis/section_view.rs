@@ -133,6 +133,23 @@ pub struct SectionSummary {
     pub properties: SectionProperties,
     /// The section node of the reference axis (`loaded_line` or its default).
     pub loaded_node: usize,
+    /// The properties of the section inside each of `deck.segments`, in their order (issue 24:
+    /// the editor shows every segment's, not only the base section's).
+    pub segments: Vec<SegmentProperties>,
+}
+
+/// The section's properties inside one deck segment: its plates, materials and line masses
+/// replaced by the segment's ([`crate::structure::segments::deck_in`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct SegmentProperties {
+    /// The segment's name, if it has one.
+    pub name: Option<String>,
+    /// Its range along the deck y [m] (`from`, `to`), when given so.
+    pub range: Option<[f64; 2]>,
+    /// Its spans, by index, when given so.
+    pub spans: Option<Vec<usize>>,
+    /// The properties from its strips.
+    pub properties: SectionProperties,
 }
 
 /// The summary of a deck made of plates; `None` for a flat plate, a section or a modal model.
@@ -141,7 +158,19 @@ pub fn section_summary(model: &Model) -> Result<Option<SectionSummary>> {
     let Some(deck) = &model.deck else { return Ok(None) };
     let Some(section) = &deck.cross_section else { return Ok(None) };
     let layout = Layout::section(section, &deck.materials)?;
-    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)? }))
+    let mut segments = Vec::new();
+    for s in &deck.segments {
+        let inside = crate::structure::segments::deck_in(deck, s);
+        let Some(cs) = &inside.cross_section else { continue };
+        let range = s.from.zip(s.to).map(|(a, b)| [a, b]);
+        segments.push(SegmentProperties {
+            name: s.name.clone(),
+            range,
+            spans: s.spans.clone(),
+            properties: properties(&Layout::section(cs, &inside.materials)?)?,
+        });
+    }
+    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)?, segments }))
 }
 
 #[cfg(test)]
@@ -158,6 +187,31 @@ mod tests {
         let deck = DeckModel::build(model.deck.as_ref().unwrap(), &model.mesh, &model.supports).unwrap();
         assert_eq!(summary.properties, deck.properties().unwrap());
         assert_eq!(summary.loaded_node, deck.layout.reference_node());
+    }
+
+    /// Each segment's properties are those of the deck written with the segment's plates as its
+    /// own (the JSON edited by hand here, not through `deck_in`): Kap Shui Mun's side spans.
+    #[test]
+    fn segment_properties_are_the_section_written_with_the_segments_plates() {
+        let value = crate::model::examples::example("kap-shui-mun").unwrap();
+        let (model, _) = super::super::parse(&value).unwrap();
+        let summary = section_summary(&model).unwrap().unwrap();
+        assert_eq!(summary.segments.len(), 2);
+        let mut side = value.clone();
+        let seg = value["deck"]["segments"][0].clone();
+        for change in seg["plates"].as_array().unwrap() {
+            let i = change["plate"].as_u64().unwrap() as usize;
+            side["deck"]["cross_section"]["plates"][i]["thickness"] = change["thickness"].clone();
+            side["deck"]["cross_section"]["plates"][i]["material"] = change["material"].clone();
+        }
+        side["deck"].as_object_mut().unwrap().remove("segments");
+        let (side_model, _) = super::super::parse(&side).unwrap();
+        let whole = section_summary(&side_model).unwrap().unwrap();
+        assert_eq!(summary.segments[0].properties, whole.properties);
+        assert_eq!(summary.segments[0].name.as_deref(), Some("side spans"));
+        assert_eq!(summary.segments[0].range, Some([0.0, 160.0]));
+        // The side spans' section is not the main span's (the check has teeth).
+        assert!((summary.segments[0].properties.mass / summary.properties.mass - 1.0).abs() > 0.05);
     }
 
     /// The flutter mode's section motion is phased and scaled as the run's `flutter_mode`: with

@@ -25,7 +25,7 @@ export async function open(page, url, hash = '', { all = true } = {}) {
   await page.waitForSelector('body[data-page="ready"]');
   await page.waitForSelector('body[data-wasm="ready"]');
   // Tests written before the workspace (issue 24) reach every input: the "All" view.
-  if (all) await page.evaluate(() => window.stripflutter.workspace.show('all'));
+  if (all) await page.evaluate(() => window.stripflutter.workspace?.show('all'));
 }
 
 /** Wait for the current run to end; its final state (`done`, `error`, `invalid`, `cancelled`). */

@@ -264,6 +264,59 @@ test('the layout: Kap Shui Mun with one part open fits in two screens at 1280 x 
   }
   assert.equal(await page.getByTestId('result-line').isVisible(), true);
   assert.match(await page.getByTestId('result-line').textContent(), /no flutter up to 95 m\/s · plots$/);
-  const line = await page.getByTestId('result-line').boundingBox();
-  assert.ok(line.y < 844, `the result line at ${line.y} px`);
+  const top = await page.evaluate(() => document.querySelector('[data-testid=result-line]').getBoundingClientRect().top + scrollY);
+  assert.ok(top < 844, `the result line ${top} px down the page: not on the first screen`);
+  await page.evaluate(() => scrollTo(0, 0));
+  await page.screenshot({ path: 'test-output/workbench-390x844-top.png' });
+});
+
+test('bearings at every support: an interior joint of a cross-section deck has its bearing nodes as an input', async ({ page, url }) => {
+  await open(page, url, QUIET, { all: false });
+  const box = nativeExample('box-girder');
+  const model = { ...box, deck: { ...box.deck, spans: [300, 300] }, supports: { ...box.supports, interior: { support: 'simply_supported', nodes: [3, 4] } } };
+  delete model.deck.span;
+  await page.evaluate((m) => window.stripflutter.loadModel(m), model);
+  await page.getByTestId('part-spans').click();
+  const nodes = page.getByTestId('joint-1-nodes');
+  assert.equal(await nodes.isVisible(), true);
+  assert.equal(await nodes.inputValue(), '3, 4');
+  await nodes.fill('2, 3');
+  let m = await page.evaluate(() => window.stripflutter.form.toModel());
+  assert.deepEqual(m.errors, []);
+  assert.deepEqual(m.model.supports.interior, { support: 'simply_supported', nodes: [2, 3] });
+  // The run is the command line's on the same model.
+  await page.getByTestId('part-wind').click();
+  await page.locator('[name="wind_speed.step"]').fill('20');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  const ran = await page.evaluate(() => window.stripflutter.state.model);
+  const native = nativeRun(ran);
+  const inPage = await page.evaluate(() => window.stripflutter.state.result.modes.map((x) => x.frequency_hz));
+  native.modes.forEach((x, i) => assertClose(inPage[i], x.frequency_hz, SAME_ENGINE, `mode ${i + 1} frequency`));
+  assert.deepEqual(ran.supports.interior, { support: 'simply_supported', nodes: [2, 3] });
+  // A node that is not a number is named at the joint.
+  await page.getByTestId('part-spans').click();
+  await nodes.fill('2, x');
+  m = await page.evaluate(() => window.stripflutter.form.toModel());
+  assert.deepEqual(m.errors.map((e) => e.field), ['supports.interior[0].nodes']);
+});
+
+test('section properties per deck segment: Kap Shui Mun\'s side spans, as the command line gives the section written with their plates', async ({ page, url }) => {
+  await open(page, url, QUIET, { all: false });
+  await page.getByTestId('preset').selectOption('kap-shui-mun');
+  await page.waitForSelector('[data-testid=section-editor][data-properties=shown]');
+  const box = page.getByTestId('section-segment-properties');
+  assert.equal(await box.isVisible(), true);
+  await box.locator('summary').click();
+  const mass = async (row) => Number(await page.getByTestId(`section-segment-${row}`).locator('td').nth(1).getAttribute('data-value'));
+  // The side spans' section written as the whole deck's: its plates 0 and 2 with their own thickness and material.
+  const ksm = nativeExample('kap-shui-mun');
+  const side = structuredClone(ksm);
+  for (const c of ksm.deck.segments[0].plates) Object.assign(side.deck.cross_section.plates[c.plate], { thickness: c.thickness, material: c.material });
+  delete side.deck.segments;
+  const modes = (m) => JSON.parse(spawnSync(nativeBinary(), ['modes', '-'], { input: JSON.stringify(m), encoding: 'utf8', maxBuffer: 1 << 26 }).stdout).section_properties;
+  assertClose(await mass(0), modes(side).mass, SAME_ENGINE, 'side spans mass');
+  assertClose(await mass('base'), modes(ksm).mass, SAME_ENGINE, 'base section mass');
+  assert.ok(Math.abs((await mass(0)) / (await mass('base')) - 1) > 0.05, 'the side spans differ from the main span');
+  assert.match(await page.getByTestId('section-segment-0').locator('th').textContent(), /^side spans \(y = 0 to 160 m\)$/);
 });

@@ -80,6 +80,8 @@ export class SectionEditor {
     this.props = el('dl', { className: 'section-props', 'data-testid': 'section-properties' });
     this.propsNote = el('p', { className: 'muted small', 'data-testid': 'section-properties-note' });
     this.generalErrors = el('p', { className: 'field-error', 'data-testid': 'section-errors', hidden: true });
+    // Each deck segment's properties beside the base section's (issue 24).
+    this.segmentProps = el('details', { className: 'table-wrap section-block-wide', 'data-testid': 'section-segment-properties', hidden: true });
 
     const C = (tpl, label) => this.meta(tpl, label);
     this.nodes = this.table('nodes', 'Nodes [x, z]: x across from the windward edge, z up', [C(null, 'x'), C(null, 'z')], (i, c) => `${CS}.nodes[${i}][${c}]`, 'Add node');
@@ -121,6 +123,7 @@ export class SectionEditor {
     const row = (label, id, ...controls) => el('div', { className: 'field' }, el('label', { htmlFor: id, text: label }), el('div', { className: 'control' }, ...controls));
     this.body.append(
       el('figure', { className: 'section-figure' }, this.canvas, el('figcaption', {}, this.propsNote, this.props)),
+      this.segmentProps,
       this.generalErrors,
       this.nodes.el,
       // (beside the nodes on a wide workspace: the short table and the single inputs)
@@ -472,5 +475,30 @@ export class SectionEditor {
       this.props.append(el('dt', { text: label }), dd);
     }
     this.root.dataset.properties = 'shown';
+    this.showSegmentProperties(summary);
+  }
+
+  /** The base section's and each segment's main properties, one row each. */
+  showSegmentProperties(summary) {
+    const list = summary?.segments ?? [];
+    this.segmentProps.replaceChildren();
+    this.segmentProps.hidden = list.length === 0;
+    if (!list.length) return;
+    const keys = ['area', 'mass', 'mass_moment', 'second_moment_vertical', 'second_moment_lateral', 'torsion_constant'];
+    const cols = keys.map((k) => PROPERTIES.find(([key]) => key === k));
+    const head = el('tr', {}, el('th', { scope: 'col', text: 'Section' }), ...cols.map(([, label, unit]) => el('th', { scope: 'col', text: `${label.split(' (')[0]} [${displayUnit(unit)}]` })));
+    const where = (s) => (s.range ? `y = ${fmt(s.range[0], 5)} to ${fmt(s.range[1], 5)} m` : s.spans ? `spans ${s.spans.map((i) => i + 1).join(', ')}` : '');
+    const row = (name, p, i) =>
+      el(
+        'tr',
+        { 'data-testid': `section-segment-${i}` },
+        el('th', { scope: 'row', text: name }),
+        ...keys.map((k) => el('td', { text: fmt(p[k], 5), 'data-value': String(p[k]) })),
+      );
+    const rows = [row('base section (outside the segments)', summary.properties, 'base'), ...list.map((s, i) => row(`${s.name ?? `segment ${i}`}${where(s) ? ` (${where(s)})` : ''}`, s.properties, i))];
+    this.segmentProps.append(
+      el('summary', { text: `Section properties per deck segment (the base section and ${list.length} segment${list.length === 1 ? '' : 's'})` }),
+      el('table', { className: 'segment-props' }, el('thead', {}, head), el('tbody', {}, ...rows)),
+    );
   }
 }

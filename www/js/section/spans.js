@@ -1,5 +1,6 @@
 // The span list (issue 15): a continuous deck over several spans, `deck.spans`, with the support
-// at each joint (`supports.interior`, one for all or one per joint). One span stays the form's
+// at each joint (`supports.interior`, one for all or one per joint) and its bearing nodes on a
+// cross-section (`{support, nodes}`: the deck rests on those nodes there). One span stays the form's
 // `deck.span` field; "Add a span" turns it into the list, and removing down to one turns it back.
 // An editor of the model form (form.addEditor), for flat plates and cross-sections alike.
 import { SUPPORTS, showNumber, readInput } from '../form.js';
@@ -43,9 +44,13 @@ export class SpansEditor {
     showNumber(input, span);
     const support = el('select');
     for (const [v, t] of SUPPORTS.filter(([v]) => v !== 'custom')) support.add(new Option(t, v));
-    support.value = typeof interior === 'string' ? interior : 'simply_supported';
+    const named = typeof interior === 'string' ? interior : typeof interior?.support === 'string' ? interior.support : 'simply_supported';
+    support.value = named;
+    // Bearing nodes of the cross-section at this joint (empty: every node, a diaphragm).
+    const nodes = el('input', { type: 'text', autocomplete: 'off', size: 8, placeholder: 'bearing nodes: all' });
+    nodes.value = Array.isArray(interior?.nodes) ? interior.nodes.join(', ') : '';
     const remove = el('button', { type: 'button', text: '×', className: 'small-button' });
-    const row = { input, support, remove, el: null };
+    const row = { input, support, nodes, remove, el: null };
     remove.addEventListener('click', () => {
       this.rows.splice(this.rows.indexOf(row), 1);
       if (this.rows.length === 1) {
@@ -73,7 +78,10 @@ export class SpansEditor {
       row.input.setAttribute('aria-label', `Span ${k + 1} [m]`);
       row.support.name = `supports.interior[${k - 1}]`;
       row.support.setAttribute('aria-label', `Support at joint ${k} (between spans ${k} and ${k + 1})`);
-      if (k > 0) this.list.append(el('div', { className: 'span-joint' }, el('span', { className: 'muted small', text: `joint ${k}:` }), row.support));
+      row.nodes.name = `supports.interior[${k - 1}].nodes`;
+      row.nodes.dataset.testid = `joint-${k}-nodes`;
+      row.nodes.setAttribute('aria-label', `Bearing nodes at joint ${k} (cross-section node numbers; empty: all nodes)`);
+      if (k > 0) this.list.append(el('div', { className: 'span-joint' }, el('span', { className: 'muted small', text: `joint ${k}:` }), row.support, row.nodes));
       this.list.append(el('div', { className: 'span-row' }, el('span', { text: `Span ${k + 1}` }), row.input, el('span', { className: 'unit', text: 'm' }), row.remove));
     });
   }
@@ -89,9 +97,12 @@ export class SpansEditor {
     const interior = m.supports?.interior;
     if (Array.isArray(spans)) {
       const each = Array.isArray(interior) ? interior : spans.map(() => interior);
-      const shown = (s) => s === undefined || typeof s === 'string';
+      const shown = (s) =>
+        s === undefined ||
+        typeof s === 'string' ||
+        (s && typeof s === 'object' && typeof s.support === 'string' && Object.keys(s).every((k) => k === 'support' || k === 'nodes') && (s.nodes === undefined || (Array.isArray(s.nodes) && s.nodes.every(Number.isInteger))));
       spans.forEach((s, k) => this.addRow(s, k > 0 ? each[k - 1] : undefined));
-      // Interior supports the selects cannot show (custom lists, bearing nodes) are kept as they were.
+      // Interior supports the selects cannot show (custom restraint lists) are kept as they were.
       if (interior !== undefined && !(Array.isArray(interior) ? interior.every(shown) : shown(interior))) this.interiorKept = interior;
       delete m.deck.spans;
       if (m.supports) delete m.supports.interior;
@@ -111,19 +122,33 @@ export class SpansEditor {
     model.deck ??= {};
     model.deck.spans = this.rows.map((row) => readInput(row.input, { quantity: this.quantity }, row.input.name, errors) ?? null);
     if (this.interiorKept === undefined && this.rows.length > 1) {
-      const joints = this.rows.slice(1).map((r) => r.support.value);
+      const joints = this.rows.slice(1).map((r) => {
+        const text = r.nodes.value.trim();
+        if (!text) return r.support.value;
+        const items = text.split(/[\s,;]+/).filter(Boolean);
+        const nodes = items.map(Number);
+        const bad = items.findIndex((t, i) => !Number.isInteger(nodes[i]) || nodes[i] < 0);
+        if (bad >= 0) errors.push({ field: r.nodes.name, message: `“${items[bad]}” is not a node number (0, 1, 2, …)` });
+        return { support: r.support.value, nodes: bad >= 0 ? [] : nodes };
+      });
       model.supports ??= {};
-      model.supports.interior = joints.every((j) => j === joints[0]) ? joints[0] : joints;
+      const same = joints.every((j) => JSON.stringify(j) === JSON.stringify(joints[0]));
+      model.supports.interior = same ? joints[0] : joints;
     }
   }
 
   clearErrors() {
-    for (const r of this.rows) r.input.removeAttribute('aria-invalid');
+    for (const r of this.rows) {
+      r.input.removeAttribute('aria-invalid');
+      r.nodes.removeAttribute('aria-invalid');
+    }
     this.errors.replaceChildren();
     this.errors.hidden = true;
   }
 
   showError(e) {
+    const joint = this.rows.find((r) => e.field === r.nodes.name || e.field.startsWith(`${r.nodes.name}[`));
+    joint?.nodes.setAttribute('aria-invalid', 'true');
     const row = this.rows.find((r) => e.field === r.input.name || e.field.startsWith(`${r.input.name}.`));
     const mine = row || (this.rows.length > 0 && (e.field === 'deck.spans' || e.field.startsWith('supports.interior')));
     if (!mine) return false;
