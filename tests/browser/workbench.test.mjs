@@ -268,6 +268,12 @@ test('the layout: Kap Shui Mun with one part open fits in two screens at 1280 x 
   assert.ok(top < 844, `the result line ${top} px down the page: not on the first screen`);
   await page.evaluate(() => scrollTo(0, 0));
   await page.screenshot({ path: 'test-output/workbench-390x844-top.png' });
+  // A modal model opened from the spans part shows a part it uses.
+  await page.getByTestId('part-spans').click();
+  await page.getByTestId('preset').selectOption('great-belt-modal');
+  assert.equal(await page.evaluate(() => window.stripflutter.workspace.current), 'modal');
+  await page.getByTestId('tab-section').click();
+  assert.equal(await page.evaluate(() => window.stripflutter.workspace.current), 'deck');
 });
 
 test('bearings at every support: an interior joint of a cross-section deck has its bearing nodes as an input', async ({ page, url }) => {

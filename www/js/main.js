@@ -117,6 +117,14 @@ for (const e of [engine, studyEngine]) {
   });
 }
 
+/** The parts of the workspace each kind of model uses (null: all of them). */
+const KIND_PARTS = { deck: null, section: ['deck', 'wind', 'analysis'], modal: ['modal', 'wind', 'analysis'] };
+/** A kind of model chosen (its tab, a model loaded) shows a part it uses: a section model has no spans or towers. */
+function showUsedPart() {
+  const parts = KIND_PARTS[form.kind];
+  if (workspace && parts && workspace.current !== 'all' && !parts.includes(workspace.current)) workspace.show(parts[0]);
+}
+
 let hashTimer = 0;
 function modelChanged() {
   markEdited();
@@ -337,6 +345,7 @@ function loadModel(model, { description = '', preset = null } = {}) {
   if (state.running) cancelRun();
   else state.runId++;
   form.load(model);
+  showUsedPart();
   setStatus('');
   state.follow = null;
   state.followReset = null;
@@ -844,6 +853,8 @@ async function main() {
   fields = new FieldTable(sf.fields());
   workspace = setupWorkspace($('workspace'));
   form = new ModelForm($('model-form'), fields, () => modelChanged());
+  // (after the form's own listeners: its kind is the new one when this runs)
+  for (const kind of Object.keys(KIND_PARTS)) $(`tab-${kind}`).addEventListener('click', showUsedPart);
   section = setupSection({ sf, form, fields, state });
   plots = new Plots(sf, $('plots-card'), () => modelFileName());
   plots.onError = (m) => showError(m);
