@@ -108,10 +108,12 @@ fn free_free_deck_reports_six_rigid_modes_and_diverges_in_torsion() {
     let closed_form = torsion.angular_frequency * (inertia / (0.5 * rho * b * b * std::f64::consts::FRAC_PI_2)).sqrt();
     let ud = multi.flutter.divergence_wind_speed.expect("a divergence speed in range");
     assert!((ud / closed_form - 1.0).abs() < TORSIONAL_DIVERGENCE, "U_d = {ud}, closed form {closed_form}");
+    // The torsion branch was damped up to there: its loss is a note (issue 24), the divergence
+    // itself the result's U_d above.
     assert!(
-        multi.warnings.iter().any(|w| w.starts_with(&format!("branch of mode {} becomes non-oscillatory", torsion.number))),
+        multi.notes.iter().any(|w| w.starts_with(&format!("branch of mode {} becomes non-oscillatory", torsion.number))),
         "{:?}",
-        multi.warnings
+        multi.notes
     );
     // Full-mode: the same elastic divergence (rigid-body motions left out) and one critical branch.
     let full = check_run(&model(supports, "full_mode", None), 6);
