@@ -326,3 +326,14 @@ test('section properties per deck segment: Kap Shui Mun\'s side spans, as the co
   assert.ok(Math.abs((await mass(0)) / (await mass('base')) - 1) > 0.05, 'the side spans differ from the main span');
   assert.match(await page.getByTestId('section-segment-0').locator('th').textContent(), /^side spans \(y = 0 to 160 m\)$/);
 });
+
+test('print: the model summary and the results only, no tools, empty forms or import text areas', async ({ page, url }) => {
+  await open(page, url, '', { all: false });
+  await waitRun(page);
+  await page.emulateMedia({ media: 'print' });
+  const shown = (sel) => page.evaluate((s) => [...document.querySelectorAll(s)].some((e) => e.getClientRects().length > 0), sel);
+  for (const sel of ['#study-card', '#anim-card', '#modal-panel', '#modal-csv', '#sliders', '.toolbar', '.parts', '#run']) assert.equal(await shown(sel), false, `${sel} printed`);
+  // Every part of the model is printed (not only the open tab), and the results.
+  for (const sel of ['[name="deck.width"]', '[name="supports.start"]', '[name="wind_speed.to"]', '[name="analysis.method"]', '#summary', '#plots-card']) assert.equal(await shown(sel), true, `${sel} not printed`);
+  await page.screenshot({ path: 'test-output/workbench-print.png', fullPage: true });
+});
