@@ -373,3 +373,17 @@ fn a_branch_first_converged_unstable_after_failed_points_bounds_the_critical_spe
         s.warnings
     );
 }
+
+/// A loss is routine (a note, issue 24) only when the branch was damped just before it: mode 1
+/// overdamped from 24 to 26 m/s, after its flutter at 21 m/s, loses its frequency at 24 m/s from
+/// an unstable point (decrement below zero at 22 m/s, the grid point before): that stays a warning, and the crossing at
+/// 21 m/s is still found.
+#[test]
+fn a_loss_from_an_unstable_point_stays_a_warning() {
+    let s = sweep(&Synthetic::new((0.0, 0.0), Poison::NonFinite, Some((24.0, 26.0))));
+    assert!(decrement(0, 22.0) < 0.0);
+    assert!(s.warnings.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory") && w.contains("U = 24.000")), "{:?}", s.warnings);
+    assert!(!s.notes.iter().any(|w| w.contains("non-oscillatory")), "{:?}", s.notes);
+    let c = s.critical.expect("flutters");
+    assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);
+}
