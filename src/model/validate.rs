@@ -262,8 +262,15 @@ pub fn parse(value: &Value, limits: &Limits) -> Result<(Model, Vec<String>), Err
         errors.extend(more);
         return Err(Error::Invalid(errors));
     }
-    let model: Model = serde_json::from_value(resolved)
+    let mut model: Model = serde_json::from_value(resolved)
         .map_err(|e| Error::Invalid(vec![FieldError::new("model", "{...}", e.to_string())]))?;
+    // Beam properties are built into their section once, here; what no section reaches is
+    // named by the same build in `check`.
+    if let Some(d) = model.deck.as_mut().filter(|d| d.beam.is_some() && d.cross_section.is_none()) {
+        if let Ok(built) = crate::structure::section::beam::build_deck(d) {
+            *d = built;
+        }
+    }
     let mut warnings = match check(&model, limits) {
         Err(Error::Invalid(mut list)) => {
             as_written(value, &mut list);
@@ -511,23 +518,37 @@ fn deck(w: &mut Walker, d: &Value) {
     use Kind::*;
     let Some(map) = d.as_object() else { return };
     let section = map.contains_key("cross_section");
+    let beam = map.contains_key("beam");
     let mut f: Vec<(&str, Kind, bool)> = numeric("deck")
         .into_iter()
         .filter(|f| f.0 != "span")
-        .map(|f| if section && PLATE_FIELDS.contains(&f.0) { (f.0, Any, false) } else { f })
+        .map(|f| if (section || beam) && PLATE_FIELDS.contains(&f.0) && !(beam && f.0 == "width") { (f.0, Any, false) } else { f })
         .collect();
     f.extend([("span", Number, false), ("spans", Any, false), ("diaphragms", Any, false), ("segments", Any, false), ("knots_at_changes", Any, false)]);
     if section {
-        f.extend([("cross_section", Object, true), ("materials", Object, true)]);
+        f.extend([("cross_section", Object, true), ("materials", Object, true), ("beam", Any, false)]);
+    } else if beam {
+        f.extend([("beam", Object, true), ("materials", Object, true), ("cross_section", Any, false)]);
     } else {
         // A flat plate names no materials itself; its towers and stays do.
         f.push(("materials", Object, false));
+        f.push(("beam", Object, false));
     }
     w.object("deck", d, &f);
-    if section {
-        for name in PLATE_FIELDS.iter().filter(|n| map.contains_key(**n)) {
-            w.err(&format!("deck.{name}"), describe(&map[*name]), "belongs to a flat plate deck: a cross-section's plates and materials give it");
+    if section && beam {
+        w.err("deck.beam", "{...}", "give a cross_section or beam properties, not both (the beam's section is built)");
+    } else if section || beam {
+        let (kind, rule) = if beam {
+            ("beam", "belongs to a flat plate deck: a beam deck's properties and material give it")
+        } else {
+            ("cross_section", "belongs to a flat plate deck: a cross-section's plates and materials give it")
+        };
+        for name in PLATE_FIELDS.iter().filter(|n| map.contains_key(**n) && !(kind == "beam" && **n == "width")) {
+            w.err(&format!("deck.{name}"), describe(&map[*name]), rule);
         }
+    }
+    if let Some(b) = map.get("beam").filter(|b| b.is_object()) {
+        beam_walk(w, "deck.beam", b);
     }
     match (map.get("span"), map.get("spans")) {
         (None, None) => w.err("deck.span", "missing", "is required (or deck.spans, a list of span lengths)"),
@@ -595,14 +616,26 @@ fn deck(w: &mut Walker, d: &Value) {
     }
 }
 
+/// Walk a beam deck's properties at `path` (`deck.beam` or `deck.segments[k].beam`): its numbers
+/// (rules of `deck.beam.*`), its material's name and the soft wall's choice.
+fn beam_walk(w: &mut Walker, path: &str, b: &Value) {
+    let mut fields = numeric("deck.beam");
+    fields.extend([("material", Kind::Text, true), ("soft_wall", Kind::Any, false)]);
+    w.object_as(path, "deck.beam", b, &fields);
+    w.choice::<crate::structure::section::beam::SoftWall>(&format!("{path}.soft_wall"), b.get("soft_wall"));
+}
+
 /// Walk one of `deck.segments`: where it applies, and the properties it changes.
 fn segment(w: &mut Walker, path: &str, item: &Value) {
     use Kind::*;
     const P: &str = "deck.segments";
     let mut fields = numeric(P);
-    fields.extend([("name", Text, false), ("spans", CountList, false), ("materials", Object, false), ("plates", Any, false), ("line_masses", Any, false)]);
+    fields.extend([("name", Text, false), ("spans", CountList, false), ("materials", Object, false), ("plates", Any, false), ("line_masses", Any, false), ("beam", Object, false)]);
     w.object_as(path, P, item, &fields);
     let Some(map) = item.as_object() else { return };
+    if let Some(b) = map.get("beam").filter(|b| b.is_object()) {
+        beam_walk(w, &format!("{path}.beam"), b);
+    }
     if let Some(Value::Object(materials)) = map.get("materials") {
         let fields = numeric("deck.materials.*");
         for (name, m) in materials {
@@ -999,7 +1032,26 @@ fn check_plate(d: &crate::model::Deck, m: &crate::model::Mesh, e: &mut Vec<Field
 /// JSON cannot. Returns plausibility warnings.
 pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
     let mut f = Findings::default();
-    if let Some(d) = &model.deck {
+    // A deck given by its beam properties is checked as the section built from them (parse
+    // builds it; a typed model that skipped parse is built here for its checks).
+    let built_deck;
+    let mut deck = model.deck.as_ref();
+    if let Some(d) = deck {
+        f.errors.extend(crate::structure::section::beam::check_segments(d));
+        if d.beam.is_some() && d.cross_section.is_none() {
+            match crate::structure::section::beam::build_deck(d) {
+                Ok(built) => {
+                    built_deck = built;
+                    deck = Some(&built_deck);
+                }
+                Err(list) => {
+                    f.errors.extend(list);
+                    deck = None;
+                }
+            }
+        }
+    }
+    if let Some(d) = deck {
         let mut e = std::mem::take(&mut f.errors);
         let mut warnings = std::mem::take(&mut f.warnings);
         let m = &model.mesh;

@@ -357,6 +357,13 @@ pub fn validate(deck: &Deck, mesh: &Mesh) -> Result<Discretisation> {
     let mut errors = Vec::new();
     let lines_count;
     let mut layout = None;
+    if deck.beam.is_some() && deck.cross_section.is_none() {
+        return Err(Error::Invalid(vec![FieldError::new(
+            "deck.beam",
+            "{...}",
+            "its section is not built: a deck given by its beam properties comes from model::validate::parse (or section::beam::build_deck), which builds it",
+        )]));
+    }
     match &deck.cross_section {
         None => {
             for (field, value) in [

@@ -8,12 +8,14 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::fields::{self, Choice};
+pub use crate::structure::section::beam::{BeamDeck, BuiltBeam, SoftWall};
 pub use crate::structure::section::{CrossSection, LineMass, Material, Plate};
 pub use crate::structure::segments::{KnotsAtChanges, PlateChange, Segment};
 
 /// The deck: the simple form is one isotropic flat plate (`width`, `thickness`, `young_modulus`,
 /// `poisson_ratio`, `density`); the general form a `cross_section` of plates with their
-/// `materials`. Either runs over one `span` or the list `spans` (continuous over the joints).
+/// `materials`; or a `beam` (its properties, with `width` and `materials`), built into a
+/// cross-section when parsed. Either runs over one `span` or the list `spans` (continuous over the joints).
 /// The plate fields are zero (absent) in the general form.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Deck {
@@ -41,6 +43,14 @@ pub struct Deck {
     /// Cross-section of plates (the general form).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cross_section: Option<CrossSection>,
+    /// Beam properties (a third form): the tool builds the equivalent section
+    /// ([`crate::structure::section::beam`]) into `cross_section` when the model is parsed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam: Option<BeamDeck>,
+    /// The sections built from `beam` and the segments' beams, beside the properties asked for
+    /// (filled by [`crate::structure::section::beam::build_deck`]; not part of the JSON).
+    #[serde(skip)]
+    pub built_beams: Vec<BuiltBeam>,
     /// Materials of the cross-section's plates, by name.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub materials: BTreeMap<String, Material>,

@@ -64,6 +64,10 @@ pub struct Segment {
     /// The line masses in this range, replacing the section's (cross-section; `[]` for none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub line_masses: Option<Vec<LineMass>>,
+    /// Beam properties in this range (a deck given by `beam`): its box is built at the deck's
+    /// depth into `plates`, `materials` and `line_masses`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam: Option<crate::structure::section::beam::BeamDeck>,
 }
 
 /// A plate of the cross-section with another thickness or material in a segment.

@@ -8,6 +8,7 @@
 //! line carries `u` (along x), `v` (along y), `w` (along z) and `theta`, the rotation about the
 //! span axis taken positive from x towards z (for a flat plate `theta = dw/dx`).
 
+pub mod beam;
 pub mod geometry;
 pub mod properties;
 pub mod rotation;
