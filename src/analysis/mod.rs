@@ -248,6 +248,10 @@ pub struct RunResult {
     /// Properties of a cross-section deck from its strips (absent for a flat plate or a section model).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub section_properties: Option<crate::structure::section::SectionProperties>,
+    /// The sections built from beam properties (`deck.beam`, the segments' beams) beside the
+    /// properties asked for, with what they could not match (empty for other decks).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub built_beams: Vec<crate::structure::section::beam::BuiltBeam>,
 }
 
 /// Parse and validate a model from JSON with the default [`Limits`].
@@ -772,6 +776,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         estimates,
         warnings,
         section_properties: (!deck.layout.flat).then(|| deck.properties()).transpose()?,
+        built_beams: deck.deck.built_beams.clone(),
     };
     Ok((result, DeckSetup { flutter_vector, ..setup }))
 }

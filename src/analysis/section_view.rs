@@ -42,6 +42,10 @@ pub struct SectionView {
     /// `flutter_mode` (after a run that found flutter).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flutter: Option<SectionMotion>,
+    /// The sections built from beam properties (`deck.beam`, the segments' beams) beside the
+    /// properties asked for, with what they could not match (empty for other decks).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub beams: Vec<crate::structure::section::beam::BuiltBeam>,
 }
 
 /// A real mode's in-plane motion of the nodal lines at one span position.
@@ -106,6 +110,7 @@ pub fn section_view(deck: &DeckModel, modes: &[Mode], flutter: Option<&DVector<C
         width: deck.width(),
         modes,
         flutter,
+        beams: deck.deck.built_beams.clone(),
     }
 }
 
@@ -133,6 +138,13 @@ pub struct SectionSummary {
     pub properties: SectionProperties,
     /// The section node of the reference axis (`loaded_line` or its default).
     pub loaded_node: usize,
+    /// The built section (nodes, plates) of a deck given by its beam properties, for drawing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub built_section: Option<crate::structure::section::CrossSection>,
+    /// The sections built from beam properties beside the properties asked for, with what they
+    /// could not match (empty for other decks).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub beams: Vec<crate::structure::section::beam::BuiltBeam>,
 }
 
 /// The summary of a deck made of plates; `None` for a flat plate, a section or a modal model.
@@ -141,7 +153,8 @@ pub fn section_summary(model: &Model) -> Result<Option<SectionSummary>> {
     let Some(deck) = &model.deck else { return Ok(None) };
     let Some(section) = &deck.cross_section else { return Ok(None) };
     let layout = Layout::section(section, &deck.materials)?;
-    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)? }))
+    let built_section = deck.beam.is_some().then(|| section.clone());
+    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)?, built_section, beams: deck.built_beams.clone() }))
 }
 
 #[cfg(test)]

@@ -179,6 +179,13 @@ fn great_belt_section() -> Value {
     })
 }
 
+/// The Kap Shui Mun deck's torsion constant J [m^4], fitted to Table 5's first symmetric
+/// torsion (0.7526 Hz): the first of the preset's two fitted numbers.
+pub const KSM_TORSION_CONSTANT: f64 = 28.5;
+/// The Kap Shui Mun towers' legs' second moment across the bridge [m^4], fitted to Table 5's
+/// first tower sway (0.2113 Hz): the second fitted number.
+pub const KSM_LEG_INERTIA_ACROSS: f64 = 18.0;
+
 /// The Kap Shui Mun bridge, the paper's second case (Sec. 6.2, Tables 4 and 5): a cable-stayed
 /// bridge of 80 + 80 + 430 + 80 + 80 m, as one strip model of deck, towers, piers and 176 stays.
 /// Sources: N2019 = the paper (Naderian et al., Computers and Structures 212 (2019) 145-161);
@@ -186,36 +193,34 @@ fn great_belt_section() -> Value {
 /// Every number below is cited or marked as chosen; docs/kap-shui-mun.md says how each choice
 /// moves the frequencies and compares the modes with Table 5.
 fn kap_shui_mun() -> Value {
-    // Deck: width B = 35.7 m (N2019 6.2.2); main-span E 2.00e8 kPa, 3880 kg/m3, nu 0.3 and
-    // I = 191 m4 (vertical), 2530 m4 (lateral) (N2019 Table 4, the second "vertical" row read as
-    // lateral). A box of two flanges of width B a distance d apart gives both inertias:
-    // I_lat = 2 t B^3 / 12, I_vert = 2 B t (d/2)^2.
+    // Deck (`deck.beam`, the tool builds its box): width B = 35.7 m (N2019 6.2.2); main span E
+    // 2.00e8 kPa, nu 0.3, I = 191 m4 (vertical) and 2530 m4 (lateral) (N2019 Table 4, the second
+    // "vertical" row read as lateral). Mass: the erected units weigh 500 t per 8.7 m with their
+    // deck slabs (W: sinobanknote.net), 57.5 t/m, plus surfacing (75 mm of asphalt on the 24 m
+    // roadway, 4.1 t/m, chosen) and the railway's two tracks (1.2 t/m each, chosen): 64 t/m.
+    // Mass moment: radius of gyration 12.5 m (chosen: the steel Vierendeel trusses at the deck's
+    // edges carry much of the steel; the built box's walls alone give 12.3 m). Torsion constant
+    // fitted to the first symmetric torsion, 0.7526 Hz (N2019 Table 5): fitted number 1 of 2.
     let b: f64 = 35.7;
     let (i_vert, i_lat) = (191.0, 2530.0);
-    let flange = 6.0 * i_lat / (b * b * b);
-    let depth = (2.0 * i_vert / (b * flange)).sqrt();
-    // The sides, Vierendeel trusses (W), as equivalent shear panels 0.05 m thick (chosen): their
-    // chords belong to the flanges, so they carry 1 % of steel's axial stiffness along the span;
-    // their shear modulus is fitted to the first symmetric torsion, 0.7526 Hz (N2019 Table 5),
-    // with the side spans' own flanges below (2.6 GPa with the main span's box end to end).
-    let (side, side_shear) = (0.05, 3.05e9);
-    let (rho, side_rho) = (3880.0, 3880.0);
-    let main_mass = rho * 2.0 * b * flange + side_rho * 2.0 * depth * side;
-    // Side spans, 0-160 m and 590-750 m (N2019 Table 4: E 3.00e7 kPa, 3630 kg/m3, nu 0.2, I 363
-    // and 5560 m4) in the same outline (the nodal lines run straight along the deck), so only the
-    // flanges change (`deck.segments`): I_lat = (t_top + t_bottom) B^3 / 12 and, about the
-    // flanges' own neutral axis, I_vert = B d^2 t_top t_bottom / (t_top + t_bottom) give both
-    // thicknesses; the thicker one is the top flange (chosen). The sides stay the main span's
-    // shear panels (the railway runs through the back spans' lower deck too, chosen).
-    let side_sum = 12.0 * 5560.0 / (b * b * b);
-    let side_product = 363.0 * side_sum / (b * depth * depth);
-    let root = (side_sum * side_sum / 4.0 - side_product).sqrt();
-    let (side_top, side_bottom) = (side_sum / 2.0 + root, side_sum / 2.0 - root);
-    let side_mass = 3630.0 * b * side_sum + side_rho * 2.0 * depth * side;
+    let main_mass = 64.0e3;
+    let main_moment = main_mass * 12.5 * 12.5;
+    let torsion = KSM_TORSION_CONSTANT;
+    let depth = crate::structure::section::beam::deck_depth(b, i_vert, i_lat).expect("Table 4's inertias give a box");
+    // Side spans, 0-160 m and 590-750 m (N2019 Table 4: E 3.00e7 kPa, nu 0.2, I 363 and 5560
+    // m4), a prestressed concrete box (W) at the main span's depth (the nodal lines run straight
+    // along the deck). Mass: 40 m2 of concrete at 2500 kg/m3 (chosen: two slabs 0.4 m thick
+    // across B and four 0.5 m webs) plus the main span's 6.5 t/m of surfacing and rail, 106.5
+    // t/m; radius of gyration 12.5 m (chosen, at least what the built box's walls carry). Table 4
+    // gives no J: the side spans keep the main span's G J (chosen, so that the one torsion fit
+    // sets both; concrete's G = E / 2.4).
+    let side_mass = 106.5e3;
+    let side_moment = side_mass * 12.5 * 12.5;
+    let side_torsion = torsion * (2.0e11 / 2.6) / (3.0e10 / 2.4);
     let side_span = |from: f64, to: f64| {
         json!({"name": "side spans", "from": from, "to": to,
-               "plates": [{"plate": 0, "thickness": side_top, "material": "side spans"},
-                          {"plate": 2, "thickness": side_bottom, "material": "side spans"}]})
+               "beam": {"material": "side spans", "mass": side_mass, "mass_moment": side_moment,
+                        "inertia_vertical": 363.0, "inertia_lateral": 5560.0, "torsion_constant": side_torsion}})
     };
     // Stays: 176 (W) = 2 towers x 2 planes x 2 sides x 22; each sized for its dead load (a plane
     // carries half the deck's weight) at 550 MPa, about 0.3 of the strands' 1860 MPa (chosen);
@@ -230,14 +235,13 @@ fn kap_shui_mun() -> Value {
     // Towers: H-shaped, 150 m tall (W), at 160 and 590 m (80 + 80 and 750 - 160, W); the deck's
     // top at z = 0, so with the 47 m navigation clearance (W) and the box depth the pile caps are
     // at z = -53 m and the tops at 97 m. Legs through the deck's top edges (nodes 0 and 1): area
-    // 20 m2 and 200 m4 along the bridge (a hollow 9 m x 6 m leg with 0.8 m walls, chosen), 18 m4
-    // across, fitted to the towers' first sway (N2019 Table 5 modes 1-2; 16 m4 before the side
-    // spans had their own, heavier section); G50 concrete (W),
-    // E 34 GPa (chosen). Cross-beams under the deck and at the top (chosen); bearings across and
-    // vertical at the towers, free along the span.
+    // 20 m2 and 200 m4 along the bridge (a hollow 9 m x 6 m leg with 0.8 m walls, chosen),
+    // inertia across fitted to the towers' first sway (N2019 Table 5 modes 1-2): fitted number 2
+    // of 2; G50 concrete (W), E 34 GPa (chosen). Cross-beams under the deck and at the top
+    // (chosen); bearings across and vertical at the towers, free along the span.
     let tower = |name: &str, at: f64| {
         json!({"name": name, "at": at, "legs": [0, 1], "base": -53.0, "top": 97.0, "area": 20.0,
-               "inertia_along": 200.0, "inertia_across": 18.0, "material": "concrete", "sections": 10,
+               "inertia_along": 200.0, "inertia_across": KSM_LEG_INERTIA_ACROSS, "material": "concrete", "sections": 10,
                "connection": ["u", "w"],
                "cross_beams": [{"height": -8.0, "area": 10.0, "inertia": 20.0}, {"height": 90.0, "area": 8.0, "inertia": 10.0}]})
     };
@@ -250,39 +254,30 @@ fn kap_shui_mun() -> Value {
     json!({
         "description": "The Kap Shui Mun cable-stayed bridge (Naderian et al. 2019, Sec. 6.2): 80 + 80 + 430 + 80 + 80 m, \
             H towers 150 m high, 176 stays, B = 35.7 m, Table 4's main-span and side-span decks. Cited: spans, towers, stays, \
-            clearance, B, Table 4. Chosen (docs/kap-shui-mun.md): a box of two flanges fitted to Table 4's inertias, the \
-            main span's steel and the side spans' concrete flanges in one outline (deck.segments), Vierendeel sides as \
-            shear panels fitted to the torsion (0.7526 Hz), stays sized for dead load at 550 MPa, tower legs fitted to the towers' sway (0.21 Hz), piers, \
+            clearance, B, Table 4, the erected units' 500 t per 8.7 m. Chosen (docs/kap-shui-mun.md): the deck by its beam \
+            properties (deck.beam: Table 4's E, nu and inertias, 64 t/m main span, 106.5 t/m side spans), its torsion constant \
+            fitted to the torsion (0.7526 Hz), stays sized for dead load at 550 MPa, tower legs fitted to the towers' sway (0.21 Hz), piers, \
             bearings. Flutter uses flat-plate derivatives, not the measured ones (the paper gives no numbers): \
             no flutter to 95 m/s, as the paper finds.",
         "deck": {
             "span": 750.0,
-            "cross_section": {
-                "nodes": [[0.0, 0.0], [b, 0.0], [b, -depth], [0.0, -depth]],
-                "plates": [
-                    {"from": 0, "to": 1, "thickness": flange, "material": "main span", "strips": 4},
-                    {"from": 1, "to": 2, "thickness": side, "material": "vierendeel", "strips": 1},
-                    {"from": 2, "to": 3, "thickness": flange, "material": "main span", "strips": 4},
-                    {"from": 3, "to": 0, "thickness": side, "material": "vierendeel", "strips": 1}
-                ]
-            },
+            "width": b,
+            "beam": {"material": "main span", "mass": main_mass, "mass_moment": main_moment,
+                     "inertia_vertical": i_vert, "inertia_lateral": i_lat, "torsion_constant": torsion},
             "materials": {
-                "main span": {"young_modulus": 2.0e11, "poisson_ratio": 0.3, "density": rho},
-                "vierendeel": {"young_modulus": 2.0e9, "young_modulus_across": 2.0e10, "shear_modulus": side_shear,
-                               "poisson_ratio": 0.3, "density": side_rho},
+                "main span": {"young_modulus": 2.0e11, "poisson_ratio": 0.3, "density": 3880.0},
                 "side spans": {"young_modulus": 3.0e10, "poisson_ratio": 0.2, "density": 3630.0},
                 "concrete": {"young_modulus": 3.4e10, "poisson_ratio": 0.2, "density": 2500.0},
                 "strand": {"young_modulus": 1.95e11, "poisson_ratio": 0.3, "density": 7850.0}
             },
-            "diaphragms": "continuous",
             "segments": [side_span(0.0, 160.0), side_span(590.0, 750.0)]
         },
         "mesh": {"sections": 100},
         // Held along the span at both ends (abutments, chosen), on the bottom flange's corners.
         "supports": {"start": {"restrain": ["u", "v", "w"], "nodes": [2, 3]}, "end": {"restrain": ["u", "v", "w"], "nodes": [2, 3]}},
         // Enough modes to reach the towers' sway along the bridge and the antisymmetric torsion
-        // (Table 5 modes 9-10 and the text's 1.3419 Hz) past the heave family.
-        "modes": 20,
+        // (Table 5 modes 9-10 and the text's 1.3419 Hz) past the towers' higher modes.
+        "modes": 30,
         "towers": [tower("west", 160.0), tower("east", 590.0), pier("west pier", 80.0), pier("east pier", 670.0)],
         "stay_layouts": [
             layout(0, "end", 8.7, main_mass), layout(0, "start", 6.4, side_mass),

@@ -1237,6 +1237,10 @@ impl Findings {
             self.error("towers", "[...]", "towers and stays stand with a deck, not with a section model");
             return;
         };
+        if deck.beam.is_some() && deck.cross_section.is_none() {
+            // Its section is not built (the beam's own errors say why): no nodes to stand on.
+            return;
+        }
         if model.analysis.method == crate::model::Method::FullMode {
             self.error(
                 "analysis.method",

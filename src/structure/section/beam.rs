@@ -215,6 +215,12 @@ fn deck_walls(width: f64, iv: f64, il: f64) -> Option<Walls> {
     Some(walls(d))
 }
 
+/// The depth d [m] of the box the deck's own beam builds for `I_v`, `I_l` [m^4] on width `B` [m]
+/// (the towers' and piers' heights meet its nodes), `None` when no box reaches them.
+pub fn deck_depth(width: f64, inertia_vertical: f64, inertia_lateral: f64) -> Option<f64> {
+    deck_walls(width, inertia_vertical, inertia_lateral).map(|w| w.depth)
+}
+
 /// A segment's box at the deck's depth: `(t_t, t_b, t_w)` from `I_l` and `I_v`, or the most
 /// `I_v` this depth gives (`Err`).
 fn segment_walls(width: f64, depth: f64, iv: f64, il: f64) -> Result<Walls, (f64, f64)> {
@@ -412,6 +418,10 @@ pub fn build_deck(deck: &Deck) -> Result<Deck, Vec<FieldError>> {
     for (k, s) in deck.segments.iter().enumerate() {
         let Some(sb) = &s.beam else { continue };
         let path = format!("{}[{k}].beam", crate::structure::segments::PATH);
+        if !s.plates.is_empty() || s.line_masses.is_some() {
+            errors.push(FieldError::new(path, "{...}", "builds the segment's plates and line masses: give beam, or plates and line_masses, not both"));
+            continue;
+        }
         let materials: BTreeMap<String, Material> = deck.materials.iter().chain(&s.materials).map(|(a, b)| (a.clone(), b.clone())).collect();
         let Some(main) = &main else {
             // Without the deck's box there is no depth to build the segment at; its own
@@ -439,16 +449,9 @@ pub fn build_deck(deck: &Deck) -> Result<Deck, Vec<FieldError>> {
     Ok(out)
 }
 
-/// The rules of segments' beams against the deck: a segment's `beam` needs a deck given by
-/// its beam properties, and builds its plates and line masses itself (none given beside it).
+/// The rule of segments' beams against the deck: a segment's `beam` needs a deck given by its
+/// beam properties.
 pub fn check_segments(deck: &Deck) -> Vec<FieldError> {
-    let mut e = Vec::new();
-    for (k, s) in deck.segments.iter().enumerate().filter(|(_, s)| s.beam.is_some()) {
-        if deck.beam.is_none() {
-            e.push(FieldError::new(format!("deck.segments[{k}].beam"), "{...}", "belongs to a deck given by its beam properties (deck.beam)"));
-        } else if !s.plates.is_empty() || s.line_masses.is_some() {
-            e.push(FieldError::new(format!("deck.segments[{k}].beam"), "{...}", "builds the segment's plates and line masses: give beam, or plates and line_masses, not both"));
-        }
-    }
-    e
+    let given = deck.segments.iter().enumerate().filter(|(_, s)| s.beam.is_some() && deck.beam.is_none());
+    given.map(|(k, _)| FieldError::new(format!("deck.segments[{k}].beam"), "{...}", "belongs to a deck given by its beam properties (deck.beam)")).collect()
 }
