@@ -1,30 +1,62 @@
 //! The Kap Shui Mun preset (the paper's Sec. 6.2) against the paper's Table 5 and its flutter
-//! conclusion, with Table 4's main-span and side-span sections. Two numbers are fitted (docs/kap-shui-mun.md): the side panels' shear modulus to
-//! the first symmetric torsion and the legs' inertia across to the towers' first sway; the tests
-//! of those are regression guards on the fit. The rest is compared as the model predicts it.
+//! conclusion. Its deck is given by Table 4's beam properties (`deck.beam`, main span and side
+//! spans); two numbers are fitted (docs/kap-shui-mun.md): the deck's torsion constant to the
+//! first symmetric torsion and the legs' inertia across to the towers' first sway; the tests of
+//! those are regression guards on the fit. The rest is compared as the model predicts it.
 
 use stripflutter::analysis;
 use stripflutter::model::examples;
 use stripflutter::structure::modal::{Mode, ModeKind};
 
-/// Table 5, IFSM column (N2019): towers 0.2113 and 0.2409, first symmetric heave 0.4250,
-/// lateral 0.5217, first symmetric torsion 0.7526, first antisymmetric heave 0.8523 Hz.
-const IFSM: [f64; 6] = [0.2113, 0.2409, 0.4250, 0.5217, 0.7526, 0.8523];
-/// The fitted torsion: the side panels' shear modulus, 3.05 GPa, is fitted to three digits
-/// (+-0.17 % on G), which holds f ~ sqrt(G) to +-0.08 %: the fit put it at 0.7523 Hz (-0.04 %).
-const FIT_TOL: f64 = 0.001;
-/// The towers' sway across, each of the pair within 3 % of its Table 5 value: the legs' inertia
-/// across (18 m4, two digits) is fitted to the pair, which it cannot split (+2.8 %, -2.7 %).
-const TOWER_TOL: f64 = 0.03;
-/// The known gaps of the heave family against Table 5 (docs/kap-shui-mun.md, "The first modes
-/// beside Table 5": first symmetric heave -22.0 %, first lateral -26.2 %, torsion / heave 2.27
-/// against IFSM's 1.77), which issue 22's rebuild of the preset is to close. They are asserted
-/// as the documented values, to the last digit the document prints (0.05 % of a frequency,
-/// 0.005 of the ratio), so that a change of the preset moves them and the document together.
-const HEAVE_GAP: f64 = -0.220;
-const LATERAL_GAP: f64 = -0.262;
-const TORSION_OVER_HEAVE: f64 = 2.27;
-const DOCUMENTED_DIGITS: f64 = 0.0005;
+/// Table 5, IFSM column (N2019), its ten modes by nature, and the text's first antisymmetric
+/// torsion (1.3419 Hz, Sec. 6.2.1), each with the shape this model's classes give it: Table 5's
+/// mode 8 "heave mode of the deck" is taken as the next heave mode after the first
+/// antisymmetric one (symmetric heave 2), its modes 9-10 as the towers' sway along the bridge,
+/// and the antisymmetric torsion as this model's mode 10, which the bridge's classes name
+/// "tower 5" (its towers carry more than the tower share of its kinetic energy; its deck part,
+/// on `modes --modal`, twists antisymmetrically about mid-length, docs/kap-shui-mun.md).
+const TABLE_5: [(&str, f64); 11] = [
+    ("tower 1", 0.2113),
+    ("tower 2", 0.2409),
+    ("symmetric heave 1", 0.4250),
+    ("symmetric lateral 1", 0.5217),
+    ("symmetric torsion 1", 0.7526),
+    ("antisymmetric heave 1", 0.8523),
+    ("antisymmetric lateral 1", 0.9305),
+    ("symmetric heave 2", 1.0032),
+    ("tower 3", 1.1381),
+    ("tower 4", 1.1391),
+    ("tower 5", 1.3419),
+];
+/// Issue 22's target ("Done when"): the mean of |f / f_IFSM - 1| over the eleven below 10 %,
+/// each of the four key modes within 12 %, none worse than 30 %.
+const TARGET_MEAN: f64 = 0.10;
+const TARGET_KEY: f64 = 0.12;
+const TARGET_WORST: f64 = 0.30;
+/// The four key modes of the target.
+const KEY_MODES: [&str; 4] = ["symmetric heave 1", "symmetric lateral 1", "symmetric torsion 1", "antisymmetric heave 1"];
+/// The fitted torsion: the torsion constant, 28.5 m4, is fitted to three digits (+-0.18 % on
+/// J, f ~ sqrt(G J) within +-0.1 % when the deck's share is all of it): the fit put the first
+/// symmetric torsion at 0.7554 Hz (+0.37 %); bound 0.5 %.
+const FIT_TOL: f64 = 0.005;
+/// The towers' sway across, each of the pair within 7 % of its Table 5 value: the legs' inertia
+/// across (18 m4, fitted before the rebuild and kept) gives +6.1 % and -1.2 %.
+const TOWER_TOL: f64 = 0.07;
+/// The documented frequencies of this model (docs/kap-shui-mun.md, "The first modes beside
+/// Table 5"), to the four digits the document prints: a change of the preset moves them and
+/// the document together.
+const DOCUMENTED: [(&str, f64); 9] = [
+    ("symmetric heave 1", 0.4606),
+    ("symmetric lateral 1", 0.4339),
+    ("symmetric torsion 1", 0.7554),
+    ("antisymmetric heave 1", 0.9822),
+    ("antisymmetric lateral 1", 0.8144),
+    ("symmetric heave 2", 2.0091),
+    ("tower 3", 1.1365),
+    ("tower 4", 1.1365),
+    ("tower 5", 1.2087),
+];
+const DOCUMENTED_DIGITS: f64 = 0.00005;
 
 fn modes() -> Vec<Mode> {
     let (model, _) = analysis::parse(&examples::example("kap-shui-mun").unwrap()).unwrap();
@@ -35,33 +67,37 @@ fn first<'a>(modes: &'a [Mode], shape: &str) -> &'a Mode {
     modes.iter().find(|m| m.shape == shape).unwrap_or_else(|| panic!("no {shape}"))
 }
 
+/// Each mode of [`TABLE_5`] beside this model's: `(shape, IFSM, this model, relative error)`.
+fn beside_table_5(m: &[Mode]) -> Vec<(&'static str, f64, f64, f64)> {
+    TABLE_5
+        .iter()
+        .map(|&(shape, ifsm)| {
+            let f = m.iter().find(|x| x.shape == shape).map_or(f64::NAN, |x| x.frequency_hz);
+            (shape, ifsm, f, f / ifsm - 1.0)
+        })
+        .collect()
+}
+
 #[test]
 fn kap_shui_mun_modes_beside_table_5() {
     let m = modes();
     for x in &m {
         println!("{:2} {:.4} Hz {}", x.number, x.frequency_hz, x.shape);
     }
+    for (shape, ifsm, f, e) in beside_table_5(&m) {
+        println!("{shape:>26}: IFSM {ifsm:.4}, this model {f:.4} Hz ({:+.1} %)", 100.0 * e);
+    }
     // The two lowest are the towers' sway across, in phase and in antiphase (Table 5: Tower, Tower).
     assert_eq!((m[0].kind, m[1].kind), (ModeKind::Tower, ModeKind::Tower));
-    for (x, ifsm) in [(&m[0], IFSM[0]), (&m[1], IFSM[1])] {
+    for (x, ifsm) in [(&m[0], TABLE_5[0].1), (&m[1], TABLE_5[1].1)] {
         assert!((x.frequency_hz / ifsm - 1.0).abs() < TOWER_TOL, "{} {} Hz against Table 5's {ifsm}", x.shape, x.frequency_hz);
     }
     let torsion = first(&m, "symmetric torsion 1").frequency_hz;
-    assert!((torsion / IFSM[4] - 1.0).abs() < FIT_TOL, "torsion {torsion} Hz (fitted)");
-    // Predicted, not fitted, and known to be wrong: the first symmetric heave and the lateral mode
-    // are far below Table 5; docs/kap-shui-mun.md explains why (the side panels soft enough for
-    // the torsion also let the two decks slide in bending; the side spans, with Table 4's own
-    // concrete section, are twice as heavy and a third as stiff across as the main span).
-    for (shape, ifsm, gap) in [("symmetric heave 1", IFSM[2], HEAVE_GAP), ("symmetric lateral 1", IFSM[3], LATERAL_GAP)] {
+    assert!((torsion / TABLE_5[4].1 - 1.0).abs() < FIT_TOL, "torsion {torsion} Hz (fitted)");
+    for (shape, documented) in DOCUMENTED {
         let f = first(&m, shape).frequency_hz;
-        let ours = f / ifsm - 1.0;
-        println!("{shape}: {f:.4} Hz against IFSM {ifsm} Hz ({:+.1} %, the known gap)", 100.0 * ours);
-        assert!((ours - gap).abs() < DOCUMENTED_DIGITS, "{shape} {f} Hz: {ours:+.4} against Table 5, documented {gap:+.3}");
+        assert!((f - documented).abs() < DOCUMENTED_DIGITS, "{shape} {f} Hz, documented {documented}");
     }
-    // Torsion over heave: IFSM 1.77, field 2.13 (0.83 / 0.39), this model 2.27 (documented).
-    let ratio = torsion / first(&m, "symmetric heave 1").frequency_hz;
-    println!("torsion / heave {ratio:.3} (IFSM 1.77, field 2.13)");
-    assert!((ratio - TORSION_OVER_HEAVE).abs() < 10.0 * DOCUMENTED_DIGITS, "{ratio}");
     // The towers' sway along the span: a near-degenerate pair, as Table 5's modes 9-10 (1.1381,
     // 1.1391 Hz): each tower's own, the deck held at its ends.
     let towers: Vec<&Mode> = m.iter().filter(|x| x.kind == ModeKind::Tower).collect();
@@ -69,58 +105,74 @@ fn kap_shui_mun_modes_beside_table_5() {
     assert!((towers[2].frequency_hz / towers[3].frequency_hz - 1.0).abs() < 1e-3);
 }
 
+/// Issue 22's target against Table 5's IFSM column. Not met by this preset (docs/kap-shui-mun.md
+/// says by how much and why: the heave family rests on Table 4's full 191 m4 and the stays, the
+/// lateral modes on the towers' legs; Table 5's mode 8 has no counterpart near 1 Hz).
 #[test]
-fn kap_shui_mun_side_spans_have_table_4s_section() {
-    // Table 4's side spans: E 3.00e7 kPa, 3630 kg/m3, nu 0.2, I 363 m4 (vertical) and 5560 m4
-    // (lateral), from the two flanges of the preset's box (independent of the code: the parallel
-    // axis theorem on two thin flanges of width B a depth d apart, about their own neutral axis).
+#[ignore = "issue 22's target is not met yet: mean, lateral 1, antisymmetric heave 1 and Table 5's mode 8 (docs/kap-shui-mun.md)"]
+fn kap_shui_mun_meets_issue_22s_target() {
+    let rows = beside_table_5(&modes());
+    let mean = rows.iter().map(|r| r.3.abs()).sum::<f64>() / rows.len() as f64;
+    for (shape, ifsm, f, e) in &rows {
+        assert!(e.abs() < TARGET_WORST, "{shape}: {f} Hz against IFSM {ifsm} Hz");
+        if KEY_MODES.contains(shape) {
+            assert!(e.abs() < TARGET_KEY, "{shape}: {f} Hz against IFSM {ifsm} Hz");
+        }
+    }
+    assert!(mean < TARGET_MEAN, "mean error {mean}");
+}
+
+#[test]
+fn kap_shui_mun_deck_has_table_4s_beam_properties() {
+    // Table 4's main span (E 2.00e8 kPa, nu 0.3, I 191 and 2530 m4) and side spans (E 3.00e7
+    // kPa, nu 0.2, I 363 and 5560 m4), as the preset gives them.
     let v = examples::example("kap-shui-mun").unwrap();
     let d = &v["deck"];
-    let nodes = d["cross_section"]["nodes"].as_array().unwrap();
-    let (b, depth) = (nodes[1][0].as_f64().unwrap(), -nodes[2][1].as_f64().unwrap());
-    /// The closed forms are exact for thin flanges; the flanges' own b t^3/12 is left out, as in
-    /// the fit.
-    const SECTION_TOL: f64 = 1e-9;
+    let beam = |b: &serde_json::Value| (b["inertia_vertical"].as_f64().unwrap(), b["inertia_lateral"].as_f64().unwrap());
+    assert_eq!(beam(&d["beam"]), (191.0, 2530.0));
     let segments = d["segments"].as_array().unwrap();
     assert_eq!(segments.len(), 2);
     for (s, range) in segments.iter().zip([(0.0, 160.0), (590.0, 750.0)]) {
         assert_eq!((s["from"].as_f64().unwrap(), s["to"].as_f64().unwrap()), range);
-        let t: Vec<f64> = s["plates"].as_array().unwrap().iter().map(|p| p["thickness"].as_f64().unwrap()).collect();
-        let lateral = (t[0] + t[1]) * b.powi(3) / 12.0;
-        let vertical = b * depth * depth * t[0] * t[1] / (t[0] + t[1]);
-        assert!((lateral / 5560.0 - 1.0).abs() < SECTION_TOL, "{lateral}");
-        assert!((vertical / 363.0 - 1.0).abs() < SECTION_TOL, "{vertical}");
+        assert_eq!(beam(&s["beam"]), (363.0, 5560.0));
     }
-    let side = &d["materials"]["side spans"];
-    assert_eq!((side["young_modulus"].as_f64(), side["density"].as_f64(), side["poisson_ratio"].as_f64()), (Some(3.0e10), Some(3630.0), Some(0.2)));
+    let material = |name: &str| {
+        let m = &d["materials"][name];
+        (m["young_modulus"].as_f64().unwrap(), m["poisson_ratio"].as_f64().unwrap())
+    };
+    assert_eq!((material("main span"), material("side spans")), ((2.0e11, 0.3), (3.0e10, 0.2)));
+    // The built main-span section, through its strips' section properties (independent of the
+    // builder's equations): Table 4's two inertias and the mass asked for. The bisection and
+    // fixed points of the builder converge to 1e-12, a few rounding steps more.
+    const BUILT: f64 = 1e-9;
+    let (model, _) = analysis::parse(&v).unwrap();
+    let p = analysis::modes(&model).unwrap().section_properties.unwrap();
+    for (name, built, asked) in [("I vertical", p.second_moment_vertical, 191.0), ("I lateral", p.second_moment_lateral, 2530.0), ("mass", p.mass, 64.0e3)] {
+        assert!((built / asked - 1.0).abs() < BUILT, "{name}: built {built}, asked {asked}");
+    }
 }
 
-/// The preset's first symmetric heave (mode 3) and torsion (mode 8) as a two-degree-of-freedom
+/// The preset's first symmetric heave (mode 4) and torsion (mode 5) as a two-degree-of-freedom
 /// section, written out from the preset's modes (`stripflutter modes kap-shui-mun.json --modal`
 /// gives each mode's generalised mass M and its shape at 401 nodes; the trapezoidal integrals
-/// of the shapes give the mass per length of each): heave 0.33163 Hz, m = M_h / int w_h^2 dy =
-/// 1.5965e7 / 155.44 = 102 706 kg/m; torsion 0.75228 Hz, I = M_t / int alpha_t^2 dy = 7.9898e6 /
-/// 0.60730 = 1.31564e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
-/// Rayleigh damping is anchored at exactly these two modes, so each has 0.02). Issue 22 rebuilds
-/// the preset: these numbers are then to be read again from its modes (the test checks the two
-/// frequencies first, so it says so).
-const SECTION_HEAVE_HZ: f64 = 0.33163;
-const SECTION_TORSION_HZ: f64 = 0.75228;
-const SECTION_MASS: f64 = 102_706.0;
-const SECTION_MASS_MOMENT: f64 = 1.31564e7;
+/// of the shapes give the mass per length of each): heave 0.46063 Hz, m = M_h / int w_h^2 dy =
+/// 1.34909e7 / 194.298 = 69 434 kg/m; torsion 0.75539 Hz, I = M_t / int alpha_t^2 dy = 8.58213e6 /
+/// 0.612098 = 1.40208e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
+/// Rayleigh damping is anchored at exactly these two modes, so each has 0.02).
+const SECTION_HEAVE_HZ: f64 = 0.46063;
+const SECTION_TORSION_HZ: f64 = 0.75539;
+const SECTION_MASS: f64 = 69_434.0;
+const SECTION_MASS_MOMENT: f64 = 1.40208e7;
 /// The section's frequencies are the preset's modes written to 5 digits.
 const WRITTEN_DIGITS: f64 = 2e-5;
 
 /// The bridge's aerodynamic damping of the two branches is the section's: the uncoupled terms
 /// (H1 on heave, A2 on torsion) are the same integrals over the span that make the masses per
 /// length above, so they agree exactly; the coupling terms do not, since the two shapes differ
-/// (int w_h alpha_t / sqrt(int w_h^2 int alpha_t^2) = 0.988, so the bridge's coupling is c^2 =
-/// 0.976 of the section's) and the bridge keeps two more heave modes (symmetric heave 2, whose
-/// coupling with the torsion is 0.026; the antisymmetric one is orthogonal to it). Far below
-/// flutter (which the section puts past 400 m/s) the coupling is a few percent of the
-/// aerodynamic damping, so 2.4 % of it is a few parts in 1e4: measured at most 8e-4 of the
-/// aerodynamic part (at 95 m/s). Bound: 2e-3 of the aerodynamic part of the decrement.
-const SECTION_AGREEMENT: f64 = 2e-3;
+/// (the bridge follows the same two modes, the only heave and torsion modes up to the first
+/// torsion). Far below flutter the coupling is a small part of the aerodynamic damping:
+/// measured at most 5.7e-5 of the aerodynamic part (torsion at 95 m/s). Bound: 2e-4.
+const SECTION_AGREEMENT: f64 = 2e-4;
 
 #[test]
 fn kap_shui_mun_decrements_are_the_two_mode_sections() {

@@ -184,7 +184,7 @@ pub fn suggested_studies(name: &str) -> Vec<SuggestedStudy> {
             350.0,
             550.0,
             5,
-            "Sweep end: with flat-plate derivatives the bridge flutters near 417 m/s, far beyond the 95 m/s typhoon wind",
+            "Sweep end: with flat-plate derivatives the bridge flutters near 365 m/s, far beyond the 95 m/s typhoon wind",
         )],
         _ => Vec::new(),
     }

@@ -358,6 +358,10 @@ fn build_one(path: &str, beam: &BeamDeck, width: f64, depth: Option<f64>, materi
             ratio
         ),
         "warping constant not requested: it is the built box's".to_string(),
+        format!(
+            "the section properties' torsion_constant is geometric (every wall at one G): {:.4e} m4 for this box; with the soft wall's G it is J",
+            walls.torsion(soft, 1.0)
+        ),
     ];
     let report = BuiltBeam {
         path: path.to_string(),
