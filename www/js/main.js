@@ -12,6 +12,7 @@ import { compileWasm, workerUrl, singleFile } from './assets.js';
 import { $ } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
+import { BeamDeckEditor } from './section/beam.js';
 import { setupBridge } from './bridge/tab.js';
 
 const DEFAULT_PRESET = 'seed-plate';
@@ -700,6 +701,8 @@ async function main() {
   fields = new FieldTable(sf.fields());
   form = new ModelForm($('model-form'), fields, () => modelChanged());
   section = setupSection({ sf, form, fields, state });
+  // The beam-properties deck (issue 22): its own module, mounted at #beam-deck-mount.
+  new BeamDeckEditor({ container: $('beam-deck-mount'), form, fields, sf, sectionEditor: section.editor });
   plots = new Plots(sf, $('plots-card'), () => modelFileName());
   plots.onError = (m) => showError(m);
   teach = setupTeach({
