@@ -1,6 +1,7 @@
 //! Every text field with a fixed set of values (support and restraint names, load
 //! discretisation, method, damping, Theodorsen kind, table convention, interpolation and
-//! extrapolation, bearing translations, stay layouts and sides, knots at changes) takes its names
+//! extrapolation, bearing translations, stay layouts and sides, knots at changes, a beam deck's
+//! soft wall) takes its names
 //! from one list next to its enum (`fields::Choice::ALL`). These tests hold that list to the two
 //! other places a name must agree with: the typed model (serde) reads each listed name as its own
 //! variant, and docs/model-format.md documents each one.
@@ -12,6 +13,7 @@ use stripflutter::model::modal::{Axis, RotationSense};
 use stripflutter::model::{AeroLoad, Damping, Integration, Method, NamedSupport, Restraint, TheodorsenKind};
 use stripflutter::structure::bridge::layout::{LayoutKind, Side};
 use stripflutter::structure::bridge::Translation;
+use stripflutter::structure::section::beam::SoftWall;
 use stripflutter::structure::segments::KnotsAtChanges;
 
 const FORMAT: &str = include_str!("../docs/model-format.md");
@@ -48,4 +50,5 @@ fn every_choice_name_is_read_by_the_typed_model_and_documented() {
     holds::<LayoutKind>(&["fan", "semi_fan", "harp"]);
     holds::<Side>(&["start", "end", "both"]);
     holds::<KnotsAtChanges>(&["single", "double", "triple"]);
+    holds::<SoftWall>(&["bottom_flange", "flanges"]);
 }

@@ -245,7 +245,7 @@ export class BeamDeckEditor {
     ];
     this.table.append(el('tr', {}, el('th', { text: '' }), el('th', { text: 'asked for' }), el('th', { text: 'built' })));
     for (const [key, label, asked, got] of rows) {
-      this.table.append(el('tr', { 'data-testid': `beam-built-${key.replace(/_/g, '-')}` }, el('th', { text: `${label} [${unit(key)}]` }), el('td', { text: fmt(asked, 5) }), el('td', { text: fmt(got, 5) })));
+      this.table.append(el('tr', { 'data-testid': `beam-built-${key.replace(/_/g, '-')}` }, el('th', { text: `${label} [${unit(key)}]` }), el('td', { text: fmt(asked, 5), 'data-value': String(asked) }), el('td', { text: fmt(got, 5), 'data-value': String(got) })));
     }
     const w = b.walls;
     const m = displayUnit('m');
