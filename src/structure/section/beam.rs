@@ -179,7 +179,7 @@ fn moduli(m: &Material) -> (f64, f64) {
 }
 
 /// Bisection of an increasing `f` for `f(x) = target` on `[lo, hi]` (`None` when outside).
-fn bisect(mut lo: f64, mut hi: f64, target: f64, f: impl Fn(f64) -> f64) -> Option<f64> {
+fn bisect(mut lo: f64, mut hi: f64, target: f64, f: &dyn Fn(f64) -> f64) -> Option<f64> {
     if !(f(lo) <= target && target <= f(hi)) {
         return None;
     }
@@ -211,7 +211,7 @@ fn deck_walls(width: f64, iv: f64, il: f64) -> Option<Walls> {
         }
         Walls { width, depth: d, top: t, bottom: t, web: t }
     };
-    let d = bisect(1e-6 * width, MAX_DEPTH_RATIO * width, iv, |d| walls(d).inertias().0)?;
+    let d = bisect(1e-6 * width, MAX_DEPTH_RATIO * width, iv, &|d| walls(d).inertias().0)?;
     Some(walls(d))
 }
 
@@ -226,11 +226,11 @@ pub fn deck_depth(width: f64, inertia_vertical: f64, inertia_lateral: f64) -> Op
 fn segment_walls(width: f64, depth: f64, iv: f64, il: f64) -> Result<Walls, (f64, f64)> {
     let at = |sum: f64, split: f64| Walls { width, depth, top: sum / 2.0 + split, bottom: sum / 2.0 - split, web: sum / 2.0 };
     // I_l(sum) is increasing (and independent of the split): bisection from zero.
-    let sum = bisect(0.0, il / (width.powi(3) / 12.0), il, |s| at(s, 0.0).inertias().1).ok_or((f64::NAN, f64::NAN))?;
+    let sum = bisect(0.0, il / (width.powi(3) / 12.0), il, &|s| at(s, 0.0).inertias().1).ok_or((f64::NAN, f64::NAN))?;
     let most = at(sum, 0.0).inertias().0;
     let least = at(sum, sum / 2.0 * (1.0 - 1e-9)).inertias().0;
     // I_v falls as the split grows: bisection on its negative.
-    match bisect(0.0, sum / 2.0 * (1.0 - 1e-9), -iv, |s| -at(sum, s).inertias().0) {
+    match bisect(0.0, sum / 2.0 * (1.0 - 1e-9), -iv, &|s| -at(sum, s).inertias().0) {
         Some(split) => Ok(at(sum, split)),
         None => Err((least, most)),
     }
@@ -240,7 +240,7 @@ fn segment_walls(width: f64, depth: f64, iv: f64, il: f64) -> Result<Walls, (f64
 fn soft_ratio(walls: &Walls, soft: SoftWall, j: f64) -> Result<f64, (f64, f64)> {
     let most = walls.torsion(soft, 1.0);
     let least = walls.torsion(soft, 1e-9);
-    bisect(1e-9, 1.0, j, |g| walls.torsion(soft, g)).ok_or((least, most))
+    bisect(1e-9, 1.0, j, &|g| walls.torsion(soft, g)).ok_or((least, most))
 }
 
 /// Build one box for `beam` at `path` (the deck's when `depth` is `None`, a segment's at the
