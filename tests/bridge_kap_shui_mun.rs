@@ -11,10 +11,9 @@ use stripflutter::structure::modal::{Mode, ModeKind};
 /// Table 5, IFSM column (N2019), its ten modes by nature, and the text's first antisymmetric
 /// torsion (1.3419 Hz, Sec. 6.2.1), each with the shape this model's classes give it: Table 5's
 /// mode 8 "heave mode of the deck" is taken as the next heave mode after the first
-/// antisymmetric one (symmetric heave 2), its modes 9-10 as the towers' sway along the bridge,
-/// and the antisymmetric torsion as this model's mode 10, which the bridge's classes name
-/// "tower 5" (its towers carry more than the tower share of its kinetic energy; its deck part,
-/// on `modes --modal`, twists antisymmetrically about mid-length, docs/kap-shui-mun.md).
+/// antisymmetric one (symmetric heave 2), its modes 9-10 as the towers' sway along the bridge.
+/// The deck's dominant motion on `modes --modal` (its kinetic energy in heave, lateral and
+/// torsion, with its symmetry) gives every one of these the same name (docs/kap-shui-mun.md).
 const TABLE_5: [(&str, f64); 11] = [
     ("tower 1", 0.2113),
     ("tower 2", 0.2409),
@@ -26,7 +25,7 @@ const TABLE_5: [(&str, f64); 11] = [
     ("symmetric heave 2", 1.0032),
     ("tower 3", 1.1381),
     ("tower 4", 1.1391),
-    ("tower 5", 1.3419),
+    ("antisymmetric torsion 1", 1.3419),
 ];
 /// Issue 22's target ("Done when"): the mean of |f / f_IFSM - 1| over the eleven below 10 %,
 /// each of the four key modes within 12 %, none worse than 30 %.
@@ -35,26 +34,26 @@ const TARGET_KEY: f64 = 0.12;
 const TARGET_WORST: f64 = 0.30;
 /// The four key modes of the target.
 const KEY_MODES: [&str; 4] = ["symmetric heave 1", "symmetric lateral 1", "symmetric torsion 1", "antisymmetric heave 1"];
-/// The fitted torsion: the torsion constant, 28.5 m4, is fitted to three digits (+-0.18 % on
-/// J, f ~ sqrt(G J) within +-0.1 % when the deck's share is all of it): the fit put the first
-/// symmetric torsion at 0.7554 Hz (+0.37 %); bound 0.5 %.
+/// The fitted torsion: the torsion constant, 37.0 m4, is fitted to three digits (+-0.14 % on
+/// J, f ~ sqrt(G J) within +-0.07 % when the deck's share is all of it): the fit put the first
+/// symmetric torsion at 0.7525 Hz (-0.01 %); bound 0.5 %.
 const FIT_TOL: f64 = 0.005;
 /// The towers' sway across, each of the pair within 7 % of its Table 5 value: the legs' inertia
-/// across (18 m4, fitted before the rebuild and kept) gives +6.1 % and -1.2 %.
+/// across (18 m4, fitted before the rebuild and kept) gives +6.2 % and -1.2 %.
 const TOWER_TOL: f64 = 0.07;
 /// The documented frequencies of this model (docs/kap-shui-mun.md, "The first modes beside
 /// Table 5"), to the four digits the document prints: a change of the preset moves them and
 /// the document together.
 const DOCUMENTED: [(&str, f64); 9] = [
-    ("symmetric heave 1", 0.4606),
-    ("symmetric lateral 1", 0.4339),
-    ("symmetric torsion 1", 0.7554),
-    ("antisymmetric heave 1", 0.9822),
-    ("antisymmetric lateral 1", 0.8144),
-    ("symmetric heave 2", 2.0091),
+    ("symmetric heave 1", 0.4355),
+    ("symmetric lateral 1", 0.4363),
+    ("symmetric torsion 1", 0.7525),
+    ("antisymmetric heave 1", 0.7832),
+    ("antisymmetric lateral 1", 0.8033),
+    ("symmetric heave 2", 1.1302),
     ("tower 3", 1.1365),
     ("tower 4", 1.1365),
-    ("tower 5", 1.2087),
+    ("antisymmetric torsion 1", 1.1882),
 ];
 const DOCUMENTED_DIGITS: f64 = 0.00005;
 
@@ -105,11 +104,14 @@ fn kap_shui_mun_modes_beside_table_5() {
     assert!((towers[2].frequency_hz / towers[3].frequency_hz - 1.0).abs() < 1e-3);
 }
 
-/// Issue 22's target against Table 5's IFSM column. Not met by this preset (docs/kap-shui-mun.md
-/// says by how much and why: the heave family rests on Table 4's full 191 m4 and the stays, the
-/// lateral modes on the towers' legs; Table 5's mode 8 has no counterpart near 1 Hz).
+/// Issue 22's target against Table 5's IFSM column. Not met by this preset on one of its bounds
+/// (docs/kap-shui-mun.md says by how much and why): mean 6.6 %, worst -16.4 %, three of the
+/// four key modes within 12 % (symmetric heave +2.5 %, symmetric torsion 0.0 % fitted,
+/// antisymmetric heave -8.1 %), lateral 1 at -16.4 % (0.4363 against 0.5217 Hz): it is the deck
+/// swaying with the towers, and the legs' inertia across that would lift it puts the towers'
+/// own sway off theirs.
 #[test]
-#[ignore = "issue 22's target is not met yet: mean, lateral 1, antisymmetric heave 1 and Table 5's mode 8 (docs/kap-shui-mun.md)"]
+#[ignore = "issue 22's target is not met: lateral 1 is -16.4 % (bound 12 %); mean 6.6 %, worst -16.4 %, the other key modes +2.5, 0.0, -8.1 % (docs/kap-shui-mun.md)"]
 fn kap_shui_mun_meets_issue_22s_target() {
     let rows = beside_table_5(&modes());
     let mean = rows.iter().map(|r| r.3.abs()).sum::<f64>() / rows.len() as f64;
@@ -152,17 +154,17 @@ fn kap_shui_mun_deck_has_table_4s_beam_properties() {
     }
 }
 
-/// The preset's first symmetric heave (mode 4) and torsion (mode 5) as a two-degree-of-freedom
+/// The preset's first symmetric heave (mode 3) and torsion (mode 5) as a two-degree-of-freedom
 /// section, written out from the preset's modes (`stripflutter modes kap-shui-mun.json --modal`
 /// gives each mode's generalised mass M and its shape at 401 nodes; the trapezoidal integrals
-/// of the shapes give the mass per length of each): heave 0.46063 Hz, m = M_h / int w_h^2 dy =
-/// 1.34909e7 / 194.298 = 69 434 kg/m; torsion 0.75539 Hz, I = M_t / int alpha_t^2 dy = 8.58213e6 /
-/// 0.612098 = 1.40208e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
+/// of the shapes give the mass per length of each): heave 0.43547 Hz, m = M_h / int w_h^2 dy =
+/// 1.49187e7 / 215.229 = 69 316 kg/m; torsion 0.75250 Hz, I = M_t / int alpha_t^2 dy = 9.40830e6 /
+/// 0.707824 = 1.32919e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
 /// Rayleigh damping is anchored at exactly these two modes, so each has 0.02).
-const SECTION_HEAVE_HZ: f64 = 0.46063;
-const SECTION_TORSION_HZ: f64 = 0.75539;
-const SECTION_MASS: f64 = 69_434.0;
-const SECTION_MASS_MOMENT: f64 = 1.40208e7;
+const SECTION_HEAVE_HZ: f64 = 0.43547;
+const SECTION_TORSION_HZ: f64 = 0.75250;
+const SECTION_MASS: f64 = 69_316.0;
+const SECTION_MASS_MOMENT: f64 = 1.32919e7;
 /// The section's frequencies are the preset's modes written to 5 digits.
 const WRITTEN_DIGITS: f64 = 2e-5;
 

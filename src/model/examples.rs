@@ -181,7 +181,7 @@ fn great_belt_section() -> Value {
 
 /// The Kap Shui Mun deck's torsion constant J [m^4], fitted to Table 5's first symmetric
 /// torsion (0.7526 Hz): the first of the preset's two fitted numbers.
-pub const KSM_TORSION_CONSTANT: f64 = 28.5;
+pub const KSM_TORSION_CONSTANT: f64 = 37.0;
 /// The Kap Shui Mun towers' legs' second moment across the bridge [m^4], fitted to Table 5's
 /// first tower sway (0.2113 Hz): the second fitted number.
 pub const KSM_LEG_INERTIA_ACROSS: f64 = 18.0;
@@ -238,15 +238,19 @@ fn kap_shui_mun() -> Value {
     // 20 m2 and 200 m4 along the bridge (a hollow 9 m x 6 m leg with 0.8 m walls, chosen),
     // inertia across fitted to the towers' first sway (N2019 Table 5 modes 1-2): fitted number 2
     // of 2; G50 concrete (W), E 34 GPa (chosen). Cross-beams under the deck and at the top
-    // (chosen); bearings across and vertical at the towers, free along the span.
+    // (chosen). At the towers the deck is held across only (wind bearings), carried vertically
+    // by the stays alone (a floating deck, chosen: no record of the bearings was found; with
+    // vertical bearings at the towers Table 5's mode 8, a heave mode near 1.0 Hz, has no
+    // counterpart below 2.0 Hz, docs/kap-shui-mun.md).
     let tower = |name: &str, at: f64| {
         json!({"name": name, "at": at, "legs": [0, 1], "base": -53.0, "top": 97.0, "area": 20.0,
                "inertia_along": 200.0, "inertia_across": KSM_LEG_INERTIA_ACROSS, "material": "concrete", "sections": 10,
-               "connection": ["u", "w"],
+               "connection": ["u"],
                "cross_beams": [{"height": -8.0, "area": 10.0, "inertia": 20.0}, {"height": 90.0, "area": 8.0, "inertia": 10.0}]})
     };
     // Piers: one in each back span, 80 m from each tower (W), under the bottom flange (nodes 3
-    // and 2), 12 m2 and 40 m4 (chosen).
+    // and 2), 12 m2 and 40 m4 (chosen), bearings holding the deck vertically and across,
+    // free along and in rotation (chosen: guided bearings; vertical only lowers lateral 1 by 1 %).
     let pier = |name: &str, at: f64| {
         json!({"name": name, "at": at, "legs": [3, 2], "base": -53.0, "top": -depth, "area": 12.0,
                "inertia_along": 40.0, "inertia_across": 40.0, "material": "concrete", "sections": 4, "connection": ["u", "w"]})
@@ -257,7 +261,7 @@ fn kap_shui_mun() -> Value {
             clearance, B, Table 4, the erected units' 500 t per 8.7 m. Chosen (docs/kap-shui-mun.md): the deck by its beam \
             properties (deck.beam: Table 4's E, nu and inertias, 64 t/m main span, 106.5 t/m side spans), its torsion constant \
             fitted to the torsion (0.7526 Hz), stays sized for dead load at 550 MPa, tower legs fitted to the towers' sway (0.21 Hz), piers, \
-            bearings. Flutter uses flat-plate derivatives, not the measured ones (the paper gives no numbers): \
+            bearings (the deck floating vertically at the towers). Flutter uses flat-plate derivatives, not the measured ones (the paper gives no numbers): \
             no flutter to 95 m/s, as the paper finds.",
         "deck": {
             "span": 750.0,
