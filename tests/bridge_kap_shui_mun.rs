@@ -173,8 +173,9 @@ const WRITTEN_DIGITS: f64 = 2e-5;
 /// length above, so they agree exactly; the coupling terms do not, since the two shapes differ
 /// (the bridge follows the same two modes, the only heave and torsion modes up to the first
 /// torsion). Far below flutter the coupling is a small part of the aerodynamic damping:
-/// measured at most 5.7e-5 of the aerodynamic part (torsion at 95 m/s). Bound: 2e-4.
-const SECTION_AGREEMENT: f64 = 2e-4;
+/// measured at most 2.0e-4 of the aerodynamic part (torsion at 95 m/s; 5.7e-5 before the deck
+/// floated at the towers, whose torsion mode now carries more of the stays' heave). Bound: 3e-4.
+const SECTION_AGREEMENT: f64 = 3e-4;
 
 #[test]
 fn kap_shui_mun_decrements_are_the_two_mode_sections() {

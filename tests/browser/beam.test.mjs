@@ -31,7 +31,7 @@ test('beam deck: Kap Shui Mun shows its built box beside Table 4, refuses an unr
   assert.equal(await j.getAttribute('aria-invalid'), 'true');
   assert.match(await page.locator('#beam-deck-mount').textContent(), /must lie in .* never raises it/);
   // Back to the preset's J, it runs: no flutter to 95 m/s.
-  await j.fill('28.5');
+  await j.fill('37');
   await page.waitForSelector('#beam-deck-mount[data-built="shown"]');
   await page.getByTestId('run').click();
   assert.equal(await waitRun(page), 'done');
