@@ -2,7 +2,8 @@
 //! conclusion. Its deck is given by Table 4's beam properties (`deck.beam`, main span and side
 //! spans); two numbers are fitted (docs/kap-shui-mun.md): the deck's torsion constant to the
 //! first symmetric torsion and the legs' inertia across to the towers' first sway; the tests of
-//! those are regression guards on the fit. The rest is compared as the model predicts it.
+//! those are regression guards on the fit. The rest is compared as the model predicts it, each
+//! match of a Table 5 row checked against the deck's own motion.
 
 use stripflutter::analysis;
 use stripflutter::model::examples;
@@ -215,4 +216,94 @@ fn kap_shui_mun_decrements_are_the_two_mode_sections() {
     // 176 stays and four columns (two towers, two piers) make the bridge.
     assert_eq!(model.stay_layouts.iter().map(|l| 2 * l.count).sum::<usize>(), 176);
     assert_eq!(model.towers.len(), 4);
+}
+
+/// The deck's share of each mode's kinetic energy in heave, lateral motion and torsion, from
+/// the modal model (`modes --modal`): `int m h_c^2 dy`, `int m p^2 dy`, `int I_m alpha^2 dy` over
+/// the mode's generalised mass (the whole bridge's, towers and stays included), with the mass
+/// `m` and mass moment `I_m` per length of each zone as the preset gives them, trapezoidal at the
+/// export's nodes. The heave is taken at mid-width: the export gives `h` at its axis
+/// `x_r = (B/2)(1 + a)` (`a` = `modal.elastic_axis` in half-widths) and the section moves as
+/// `w(x) = h - alpha (x - x_r)` (src/structure/kinematics.rs), so `h_c = h + alpha a B/2`.
+/// Returns `(number, frequency, [heave, lateral, torsion] shares, symmetric)` for each mode, the
+/// symmetry that of its dominant motion about mid-length.
+fn deck_energy_shares() -> Vec<(usize, f64, [f64; 3], bool)> {
+    let v = examples::example("kap-shui-mun").unwrap();
+    let (model, _) = analysis::parse(&v).unwrap();
+    let e = analysis::export_modal(&model, None).unwrap();
+    let modal = &e["modal"];
+    let f64s = |x: &serde_json::Value| x.as_array().unwrap().iter().map(|a| a.as_f64().unwrap()).collect::<Vec<f64>>();
+    let y = f64s(&modal["positions"]);
+    let (width, a) = (modal["width"].as_f64().unwrap(), modal["elastic_axis"].as_f64().unwrap());
+    let zone = |at: f64| {
+        let beam = v["deck"]["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["from"].as_f64().unwrap() <= at && at <= s["to"].as_f64().unwrap())
+            .map_or(&v["deck"]["beam"], |s| &s["beam"]);
+        (beam["mass"].as_f64().unwrap(), beam["mass_moment"].as_f64().unwrap())
+    };
+    let per_length: Vec<(f64, f64)> = y.iter().map(|&at| zone(at)).collect();
+    let integral = |f: &dyn Fn(usize) -> f64| (0..y.len() - 1).map(|i| 0.5 * (f(i) + f(i + 1)) * (y[i + 1] - y[i])).sum::<f64>();
+    let n = y.len();
+    let symmetric = |s: &[f64]| (0..n).map(|i| s[i] * s[n - 1 - i]).sum::<f64>() > 0.0;
+    modal["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let (p, alpha) = (f64s(&m["lateral"]), f64s(&m["torsion"]));
+            let h: Vec<f64> = f64s(&m["vertical"]).iter().zip(&alpha).map(|(h, t)| h + t * a * width / 2.0).collect();
+            let total = m["generalized_mass"].as_f64().unwrap();
+            let shares = [
+                integral(&|i| per_length[i].0 * h[i] * h[i]) / total,
+                integral(&|i| per_length[i].0 * p[i] * p[i]) / total,
+                integral(&|i| per_length[i].1 * alpha[i] * alpha[i]) / total,
+            ];
+            let dominant = [&h, &p, &alpha][(0..3).max_by(|&i, &j| shares[i].total_cmp(&shares[j])).unwrap()];
+            let name = m["name"].as_str().unwrap();
+            let number: usize = name.split(' ').next().unwrap().parse().unwrap();
+            (number, m["frequency_hz"].as_f64().unwrap(), shares, symmetric(dominant))
+        })
+        .collect()
+}
+
+/// The rows of Table 5 are matched to this model's modes by the engine's class names
+/// ([`TABLE_5`]); the deck's own motion agrees with every one of them, and no other mode that
+/// moves the deck mostly in heave lies nearer Table 5's mode 8 (1.0032 Hz) than the one matched
+/// to it. A deck mode: at least 0.4 of its kinetic energy in the deck (measured: 0.505 for the
+/// antisymmetric torsion, whose towers carry the rest, to 0.991); a tower mode: at most 0.1
+/// (measured: 0.000-0.057); a mode counts as moving the deck in heave above the tower bound.
+const DECK_MODE_SHARE: f64 = 0.4;
+const TOWER_MODE_SHARE: f64 = 0.1;
+
+#[test]
+fn kap_shui_mun_table_5_matches_agree_with_the_decks_motion() {
+    let m = modes();
+    let shares = deck_energy_shares();
+    let share_of = |number: usize| shares.iter().find(|s| s.0 == number).unwrap();
+    for (shape, _) in TABLE_5 {
+        let mode = first(&m, shape);
+        let (_, _, s, symmetric) = share_of(mode.number);
+        let deck: f64 = s.iter().sum();
+        println!("{shape:>26}: mode {} deck share {deck:.3} (heave {:.3}, lateral {:.3}, torsion {:.3})", mode.number, s[0], s[1], s[2]);
+        if shape.starts_with("tower") {
+            assert!(deck < TOWER_MODE_SHARE, "{shape}: deck share {deck}");
+            continue;
+        }
+        assert!(deck > DECK_MODE_SHARE, "{shape}: deck share {deck}");
+        let dominant = ["heave", "lateral", "torsion"][(0..3).max_by(|&i, &j| s[i].total_cmp(&s[j])).unwrap()];
+        assert!(shape.contains(dominant), "{shape}: the deck moves mostly in {dominant}");
+        assert_eq!(shape.starts_with("symmetric"), *symmetric, "{shape}: symmetry of its {dominant}");
+    }
+    let matched: Vec<usize> = TABLE_5.iter().map(|(shape, _)| first(&m, shape).number).collect();
+    let mode_8 = TABLE_5[7].1;
+    let distance = (first(&m, TABLE_5[7].0).frequency_hz - mode_8).abs();
+    for (number, f, s, _) in &shares {
+        let deck: f64 = s.iter().sum();
+        if !matched.contains(number) && deck > TOWER_MODE_SHARE && s[0] > s[1] && s[0] > s[2] {
+            assert!((f - mode_8).abs() > distance, "mode {number} at {f} Hz moves the deck mostly in heave, nearer Table 5's {mode_8} Hz");
+        }
+    }
 }
