@@ -135,6 +135,7 @@ pub(super) fn run_section(
         warnings,
         notes,
         section_properties: None,
+        built_beams: Vec::new(),
     })
 }
 

@@ -42,6 +42,10 @@ pub struct SectionView {
     /// `flutter_mode` (after a run that found flutter).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flutter: Option<SectionMotion>,
+    /// The sections built from beam properties (`deck.beam`, the segments' beams) beside the
+    /// properties asked for, with what they could not match (empty for other decks).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub beams: Vec<crate::structure::section::beam::BuiltBeam>,
 }
 
 /// A real mode's in-plane motion of the nodal lines at one span position.
@@ -106,6 +110,7 @@ pub fn section_view(deck: &DeckModel, modes: &[Mode], flutter: Option<&DVector<C
         width: deck.width(),
         modes,
         flutter,
+        beams: deck.deck.built_beams.clone(),
     }
 }
 
@@ -136,6 +141,13 @@ pub struct SectionSummary {
     /// The properties of the section inside each of `deck.segments`, in their order (issue 24:
     /// the editor shows every segment's, not only the base section's).
     pub segments: Vec<SegmentProperties>,
+    /// The built section (nodes, plates) of a deck given by its beam properties, for drawing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub built_section: Option<crate::structure::section::CrossSection>,
+    /// The sections built from beam properties beside the properties asked for, with what they
+    /// could not match (empty for other decks).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub beams: Vec<crate::structure::section::beam::BuiltBeam>,
 }
 
 /// The section's properties inside one deck segment: its plates, materials and line masses
@@ -170,7 +182,8 @@ pub fn section_summary(model: &Model) -> Result<Option<SectionSummary>> {
             properties: properties(&Layout::section(cs, &inside.materials)?)?,
         });
     }
-    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)?, segments }))
+    let built_section = deck.beam.is_some().then(|| section.clone());
+    Ok(Some(SectionSummary { properties: properties(&layout)?, loaded_node: loaded_node(model, &layout)?, segments, built_section, beams: deck.built_beams.clone() }))
 }
 
 #[cfg(test)]

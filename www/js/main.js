@@ -12,6 +12,7 @@ import { compileWasm, workerUrl, singleFile } from './assets.js';
 import { $ } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
+import { BeamDeckEditor } from './section/beam.js';
 import { setupBridge } from './bridge/tab.js';
 import { setupWorkspace } from './workspace.js';
 
@@ -856,6 +857,8 @@ async function main() {
   // (after the form's own listeners: its kind is the new one when this runs)
   for (const kind of Object.keys(KIND_PARTS)) $(`tab-${kind}`).addEventListener('click', showUsedPart);
   section = setupSection({ sf, form, fields, state });
+  // The beam-properties deck (issue 22): its own module, mounted at #beam-deck-mount.
+  new BeamDeckEditor({ container: $('beam-deck-mount'), form, fields, sf, sectionEditor: section.editor });
   plots = new Plots(sf, $('plots-card'), () => modelFileName());
   plots.onError = (m) => showError(m);
   teach = setupTeach({
