@@ -14,6 +14,7 @@ const LAYERS = [
   ['wasm'],
   ['output', 'analysis'],
   ['model'],
+  ['buffeting'],
   ['flutter', 'aero', 'structure'],
   ['linalg'],
   ['fields'], // its checks give error values (FieldError)

@@ -43,6 +43,8 @@ pub enum Quantity {
     Coefficient,
     /// Mass (a generalised mass, in the mode's own normalisation) [kg]
     Mass,
+    /// Duration [s]
+    Duration,
 }
 
 /// The range a field's value must lie in.
@@ -248,6 +250,28 @@ pub const FIELDS: &[Field] = &[
     field("stay_layouts.area", "m2", Q::Area, D::Derived("each stay sized for dead_load at stress"), Rule::Positive),
     field("stay_layouts.dead_load", "N/m", Q::ForcePerLength, D::Derived("none: area is given"), Rule::Positive),
     field("stay_layouts.stress", "Pa", Q::Stress, D::Derived("no sag: E_eq = E"), Rule::Positive),
+    // Buffeting (issue 23): the wind field, the static coefficients and the frequency grid.
+    field("buffeting.wind_speeds", "m/s", Q::Speed, D::Required, Rule::Positive),
+    field("buffeting.turbulence.intensity.u", "-", Q::Ratio, D::Required, Rule::AtLeastZero),
+    field("buffeting.turbulence.intensity.w", "-", Q::Ratio, D::Required, Rule::AtLeastZero),
+    field("buffeting.turbulence.length_scale.u", "m", Q::Length, D::Required, Rule::Positive),
+    field("buffeting.turbulence.length_scale.w", "m", Q::Length, D::Required, Rule::Positive),
+    field("buffeting.turbulence.coherence_decay.u", "-", Q::Ratio, D::Required, Rule::AtLeastZero),
+    field("buffeting.turbulence.coherence_decay.w", "-", Q::Ratio, D::Required, Rule::AtLeastZero),
+    field("buffeting.static_coefficients.depth_ratio", "-", Q::Ratio, D::Required, Rule::Positive),
+    field("buffeting.static_coefficients.drag", "-", Q::Coefficient, D::Required, Rule::Finite),
+    field("buffeting.static_coefficients.drag_slope", "1/rad", Q::Coefficient, D::Value(0.0), Rule::Finite),
+    field("buffeting.static_coefficients.lift", "-", Q::Coefficient, D::Value(0.0), Rule::Finite),
+    field("buffeting.static_coefficients.lift_slope", "1/rad", Q::Coefficient, D::Required, Rule::Finite),
+    field("buffeting.static_coefficients.moment", "-", Q::Coefficient, D::Value(0.0), Rule::Finite),
+    field("buffeting.static_coefficients.moment_slope", "1/rad", Q::Coefficient, D::Required, Rule::Finite),
+    field("buffeting.admittance.decay", "-", Q::Ratio, D::Derived("required with kind = exponential"), Rule::Positive),
+    field("buffeting.frequency_hz.from", "Hz", Q::Frequency, D::Value(0.0001), Rule::Positive),
+    field("buffeting.frequency_hz.to", "Hz", Q::Frequency, D::Value(1.0), Rule::Positive),
+    field("buffeting.frequency_hz.count", "-", Q::Count, D::Value(2000.0), Rule::AtLeastOne),
+    field("buffeting.positions", "m", Q::Length, D::Derived("mid-span (a section: its one point)"), Rule::Finite),
+    field("buffeting.spectra_wind_speed", "m/s", Q::Speed, D::Derived("the highest wind speed below flutter"), Rule::Positive),
+    field("buffeting.duration_s", "s", Q::Duration, D::Value(600.0), Rule::Positive),
 ];
 
 /// The field at `path`, if it is one of [`FIELDS`].

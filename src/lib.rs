@@ -12,7 +12,8 @@
 //! | --- | --- | --- |
 //! | [`analysis`] | a whole run (modes, sweep, estimates), parameter studies, the working panel | model, flutter, aero, structure, linalg, fields |
 //! | [`output`] | plots of the results on any plotters backend | aero, linalg |
-//! | [`model`] | the JSON model: types, validation, the ready-made examples | aero, structure, linalg, fields |
+//! | [`model`] | the JSON model: types, validation, the ready-made examples | aero, buffeting, structure, linalg, fields |
+//! | [`buffeting`] | the response to turbulent wind: spectra, coherence, load, transfer function with the self-excited forces, peaks | aero, flutter, fields |
 //! | [`flutter`] | the aeroelastic pencil, branch iteration and continuation, critical speed, divergence | linalg |
 //! | [`aero`] | Theodorsen's function (Bessel functions from `libm`), flat-plate and tabulated flutter derivatives, classical estimates | fields |
 //! | [`structure`] | B-splines, strip matrices, supports, assembly, free vibration | linalg, fields |
@@ -27,6 +28,7 @@
 
 pub mod aero;
 pub mod analysis;
+pub mod buffeting;
 pub mod error;
 pub mod fields;
 pub mod flutter;

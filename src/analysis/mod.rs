@@ -10,6 +10,7 @@
 //! elastic axis, Theodorsen's forces moved from mid-width to that axis.
 
 pub mod bridge;
+pub mod buffeting;
 pub mod full_mode;
 pub mod modal_model;
 pub mod multi_mode;
@@ -248,6 +249,9 @@ pub struct RunResult {
     /// Properties of a cross-section deck from its strips (absent for a flat plate or a section model).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub section_properties: Option<crate::structure::section::SectionProperties>,
+    /// The buffeting response (issue 23), when the model has a `buffeting` block.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub buffeting: Option<crate::buffeting::BuffetingResult>,
 }
 
 /// Parse and validate a model from JSON with the default [`Limits`].
@@ -670,11 +674,18 @@ pub fn analyse(model: &Model, progress: &mut dyn FnMut(f64) -> bool) -> Result<A
 fn run_with(model: &Model, progress: &mut dyn FnMut(f64) -> bool) -> Result<(RunResult, Option<DeckSetup>)> {
     validate::check(model, &Limits::ceiling())?;
     let speeds = flutter::wind_speeds(model.wind_speed.from, model.wind_speed.to, model.wind_speed.step);
-    match (&model.section, &model.modal) {
-        (Some(section), _) => run_section(model, section, &speeds, progress).map(|r| (r, None)),
-        (None, Some(modal)) => run_modal(model, modal, &speeds, progress).map(|r| (r, None)),
-        (None, None) => run_deck(model, &speeds, progress).map(|(r, setup)| (r, Some(setup))),
+    let (mut run, setup) = match (&model.section, &model.modal) {
+        (Some(section), _) => (run_section(model, section, &speeds, progress)?, None),
+        (None, Some(modal)) => (run_modal(model, modal, &speeds, progress)?, None),
+        (None, None) => {
+            let (r, setup) = run_deck(model, &speeds, progress)?;
+            (r, Some(setup))
+        }
+    };
+    if !run.flutter.cancelled {
+        buffeting::run_buffeting(model, &mut run, setup.as_ref())?;
     }
+    Ok((run, setup))
 }
 
 /// Structural damping of the followed modes `used` in modal coordinates (mass-normalised modes,
@@ -772,6 +783,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         estimates,
         warnings,
         section_properties: (!deck.layout.flat).then(|| deck.properties()).transpose()?,
+        buffeting: None,
     };
     Ok((result, DeckSetup { flutter_vector, ..setup }))
 }

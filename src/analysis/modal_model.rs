@@ -229,7 +229,7 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
         flutter_mode(m.positions.clone(), along(1), along(2), m.width / 2.0)
     });
     let estimates = modal_estimates(model, m, &modes);
-    Ok(RunResult { unknowns: used.len(), section_properties: None, flutter: flutter_result(&sweep, divergence, flutter_mode, m.width), modes, estimates, warnings })
+    Ok(RunResult { unknowns: used.len(), section_properties: None, flutter: flutter_result(&sweep, divergence, flutter_mode, m.width), modes, estimates, warnings, buffeting: None })
 }
 
 /// A modal model's system at wind speed `U` and reduced frequency `K`, as its sweep uses it: the

@@ -131,6 +131,7 @@ pub(super) fn run_section(
         estimates: estimates(&section.estimate_properties(model.air_density)),
         warnings,
         section_properties: None,
+        buffeting: None,
     })
 }
 

@@ -83,7 +83,8 @@ fn great_belt_modal() -> Value {
         "air_density": 1.22,
         "damping_ratio": 0.003,
         "derivatives": { "theodorsen": "exact" },
-        "wind_speed": { "from": 5.0, "to": 120.0, "step": 1.0 }
+        "wind_speed": { "from": 5.0, "to": 120.0, "step": 1.0 },
+        "buffeting": great_belt_buffeting(FLAT_PLATE_STATIC, Some((10.0, 6.5)))
     })
 }
 
@@ -175,7 +176,45 @@ fn great_belt_section() -> Value {
         "air_density": 1.22,
         "derivatives": { "table": { "convention": "this_tool", "interpolation": "monotone_cubic",
                                     "reduced_velocity": GREAT_BELT_REDUCED_VELOCITY, "columns": columns } },
-        "wind_speed": { "from": 5.0, "to": 85.0, "step": 1.0 }
+        "wind_speed": { "from": 5.0, "to": 85.0, "step": 1.0 },
+        "buffeting": great_belt_buffeting(GREAT_BELT_STATIC, None)
+    })
+}
+
+/// The Great Belt deck's static coefficients at 0 deg of the IABSE TG3.1 benchmark (Diana et
+/// al. 2020, Part 2), as the open wawi package types them for its test of step 11c
+/// (knutankv/wawi, tests/models/model_11c/aero_sections.json, commit 395f0fd): D = 4 m on
+/// B = 31 m, C_D 0.59675 and its slope 2.0925 /rad, C_L 0.067 and 4.37 /rad, C_M 0.028 and
+/// 1.17 /rad, in this tool's convention (h up, alpha nose-up: the moment slope's sign agrees
+/// with the measured derivatives' K^2 A3 of the last row, 1.25).
+const GREAT_BELT_STATIC: [f64; 7] = [4.0 / 31.0, 0.59675, 2.0925, 0.067, 4.37, 0.028, 1.17];
+
+/// The thin flat plate's static coefficients (notes Sec. 5): `C_L' = 2 pi` and, about mid-width
+/// with the lift at the quarter chord, `C_M' = pi/2` (nose-up positive: the high-reduced-velocity
+/// limits `K^2 H3 -> 2 pi`, `K^2 A3 -> pi/2` of Theodorsen's derivatives), no drag; the depth
+/// ratio only scales the drag, here the Great Belt's 4/31.
+const FLAT_PLATE_STATIC: [f64; 7] = [4.0 / 31.0, 0.0, 0.0, 0.0, 2.0 * std::f64::consts::PI, 0.0, std::f64::consts::FRAC_PI_2];
+
+/// The wind field of the IABSE TG3.1 buffeting steps (Diana et al. 2020; as the wawi tests of
+/// steps 11c and 2a give it, knutankv/wawi tests/test_IABSE_step11c.py and _step2a.py, commit
+/// 395f0fd): von Karman, I_u 0.10, I_w 0.05, L_u 200 m, L_w 20 m, the exponential admittance
+/// with c = 7, at 15, 30, 45 and 60 m/s; `coherence` the decays C_u, C_w along the span (2a:
+/// 10 and 6.5; a section has none). Frequencies 0.001 to 1 Hz every 0.125 mHz (7993), fine
+/// enough for the sway mode's resonance (0.052 Hz, in-wind damping about 0.6 %: half-power
+/// width 0.6 mHz).
+fn great_belt_buffeting(c: [f64; 7], coherence: Option<(f64, f64)>) -> Value {
+    let mut turbulence = json!({ "spectrum": "von_karman", "intensity": { "u": 0.10, "w": 0.05 }, "length_scale": { "u": 200.0, "w": 20.0 } });
+    if let Some((u, w)) = coherence {
+        turbulence["coherence_decay"] = json!({ "u": u, "w": w });
+    }
+    json!({
+        "wind_speeds": [15.0, 30.0, 45.0, 60.0],
+        "turbulence": turbulence,
+        "static_coefficients": { "depth_ratio": c[0], "drag": c[1], "drag_slope": c[2], "lift": c[3], "lift_slope": c[4], "moment": c[5], "moment_slope": c[6] },
+        "admittance": { "kind": "exponential", "decay": 7.0 },
+        "frequency_hz": { "from": 0.001, "to": 1.0, "count": 7993 },
+        "spectra_wind_speed": 45.0,
+        "duration_s": 600.0
     })
 }
 

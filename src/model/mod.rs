@@ -76,6 +76,10 @@ pub struct Model {
     /// Generated stays (fan, semi-fan, harp), added after `cables`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stay_layouts: Vec<StayLayout>,
+    /// The buffeting response to turbulent wind (issue 23): wind field, static coefficients,
+    /// frequency grid, positions; absent: flutter only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub buffeting: Option<crate::buffeting::Buffeting>,
 }
 
 // Defaults of absent fields, from the one table of them (crate::fields::FIELDS).

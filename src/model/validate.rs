@@ -440,6 +440,7 @@ fn walk(value: &Value, limits: &Limits) -> Walked {
         ("towers", Any, false),
         ("cables", Any, false),
         ("stay_layouts", Any, false),
+        ("buffeting", Object, false),
     ]);
     w.object("", value, &top);
     let Some(root) = value.as_object() else {
@@ -499,6 +500,9 @@ fn walk(value: &Value, limits: &Limits) -> Walked {
         w.derivatives(d, limits);
     }
     w.bridge(root);
+    if let Some(b) = group("buffeting") {
+        w.buffeting(b);
+    }
     Walked { errors: w.errors, leaves: w.leaves, csv_table: w.csv_table }
 }
 
@@ -737,6 +741,45 @@ impl Walker {
     }
 
     /// `wind_speed`: its numbers (`to` not below `from` is [`crate::model::WindSpeed::check`]'s).
+    /// `buffeting` (issue 23): its objects, numbers, lists and choices.
+    fn buffeting(&mut self, b: &Value) {
+        use Kind::*;
+        const P: &str = "buffeting";
+        let mut f: Vec<(&str, Kind, bool)> = numeric(P).into_iter().filter(|f| !matches!(f.0, "wind_speeds" | "positions")).collect();
+        f.extend([
+            ("wind_speeds", NumberList, true),
+            ("positions", NumberList, false),
+            ("turbulence", Object, true),
+            ("static_coefficients", Object, true),
+            ("admittance", Object, false),
+            ("frequency_hz", Object, false),
+        ]);
+        self.object(P, b, &f);
+        if let Some(t) = b.get("turbulence").filter(|t| t.is_object()) {
+            const T: &str = "buffeting.turbulence";
+            self.object(T, t, &[("spectrum", Any, false), ("intensity", Object, true), ("length_scale", Object, true), ("coherence_decay", Object, false)]);
+            self.choice::<crate::buffeting::Spectrum>("buffeting.turbulence.spectrum", t.get("spectrum"));
+            for name in ["intensity", "length_scale", "coherence_decay"] {
+                if let Some(c) = t.get(name).filter(|c| c.is_object()) {
+                    let path = format!("{T}.{name}");
+                    self.object(&path, c, &numeric(&path));
+                }
+            }
+        }
+        if let Some(c) = b.get("static_coefficients").filter(|c| c.is_object()) {
+            self.object("buffeting.static_coefficients", c, &numeric("buffeting.static_coefficients"));
+        }
+        if let Some(a) = b.get("admittance").filter(|a| a.is_object()) {
+            let mut f = numeric("buffeting.admittance");
+            f.push(("kind", Any, false));
+            self.object("buffeting.admittance", a, &f);
+            self.choice::<crate::buffeting::AdmittanceKind>("buffeting.admittance.kind", a.get("kind"));
+        }
+        if let Some(g) = b.get("frequency_hz").filter(|g| g.is_object()) {
+            self.object("buffeting.frequency_hz", g, &numeric("buffeting.frequency_hz"));
+        }
+    }
+
     fn wind_speed(&mut self, s: &Value) {
         self.object("wind_speed", s, &numeric("wind_speed"));
     }
@@ -1103,6 +1146,9 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
     f.warnings.extend(warnings);
     f.analysis(&model.analysis, limits);
     f.bridge(model);
+    if let Some(b) = &model.buffeting {
+        f.buffeting(model, b);
+    }
     match &model.derivatives {
         crate::model::Derivatives::Table(t) => f.table(t, limits),
         crate::model::Derivatives::QuasiSteady(c) => f.quasi_steady(c),
@@ -1225,6 +1271,64 @@ impl Findings {
     }
 
     /// Quasi-steady coefficients: each finite, the depth ratio positive.
+    /// The `buffeting` block: its own rules ([`crate::buffeting::Buffeting::check`]), then
+    /// against the model: positions on the span (a section has none), wind speeds inside the
+    /// flutter sweep (where stability is checked), the frequency grid against a section's or a
+    /// modal model's frequencies (a deck's modes are checked when computed), and the modal
+    /// model's one width.
+    fn buffeting(&mut self, model: &Model, b: &crate::buffeting::Buffeting) {
+        let (errors, warnings) = b.check();
+        self.errors.extend(errors);
+        self.warnings.extend(warnings);
+        let span = if let Some(m) = &model.modal {
+            m.positions.first().zip(m.positions.last()).map(|(a, z)| (*a, *z))
+        } else if let Some(d) = &model.deck {
+            let length = d.spans.as_ref().map_or(d.span, |s| s.iter().sum());
+            Some((0.0, length))
+        } else {
+            None
+        };
+        match span {
+            None if !b.positions.is_empty() => self.error(
+                "buffeting.positions",
+                format!("{} positions", b.positions.len()),
+                "a section has no span (unit length, one point): leave positions out",
+            ),
+            Some((lo, hi)) => {
+                for (i, &y) in b.positions.iter().enumerate() {
+                    if y.is_finite() && !(lo..=hi).contains(&y) {
+                        self.error(format!("buffeting.positions[{i}]"), num(y), format!("is outside the span ({} to {} m)", num(lo), num(hi)));
+                    }
+                }
+            }
+            None => {}
+        }
+        let top = model.wind_speed.to;
+        for (i, &u) in b.wind_speeds.iter().enumerate() {
+            if u.is_finite() && top.is_finite() && u > top {
+                self.error(
+                    format!("buffeting.wind_speeds[{i}]"),
+                    num(u),
+                    format!("is above wind_speed.to ({} m/s): the flutter sweep has not checked stability there", num(top)),
+                );
+            }
+        }
+        let modes: Option<Vec<f64>> = if let Some(s) = &model.section {
+            Some([Some(s.heave_frequency_hz), Some(s.torsion_frequency_hz), s.lateral_frequency_hz].into_iter().flatten().collect())
+        } else {
+            model.modal.as_ref().map(|m| {
+                let used = model.analysis.modes.clone().unwrap_or_else(|| (1..=m.modes.len()).collect());
+                used.iter().filter_map(|&k| m.modes.get(k.wrapping_sub(1))).map(|x| x.frequency_hz).collect()
+            })
+        };
+        if let Some(modes) = modes.filter(|m| m.iter().all(|f| f.is_finite() && *f > 0.0)) {
+            self.errors.extend(b.check_modes(&modes));
+        }
+        if model.modal.as_ref().is_some_and(|m| !m.segments.is_empty()) {
+            self.error("buffeting", "{...}", "with modal.segments (widths along the deck) is not implemented: the load is integrated with the one modal.width");
+        }
+    }
+
     fn quasi_steady(&mut self, c: &crate::aero::StaticCoefficients) {
         let p = crate::aero::QUASI_STEADY_PATH;
         for (name, v) in [

@@ -1,0 +1,313 @@
+//! Buffeting: the response of a deck to turbulent wind below its flutter speed, in the frequency
+//! domain, on the same coordinates as multi-mode flutter (a section's own degrees of freedom, a
+//! modal model's modes, a deck's chosen natural modes).
+//!
+//! With generalised coordinates `eta`, mode shapes `phi(s)` on `(p, h, alpha)` along the span
+//! and the buffeting load `q(s, t) = 1/2 rho U B chi B0 (u, w)^T` ([`load`]), the cross-spectral
+//! matrix of the generalised forces is
+//!
+//! ```text
+//! S_Q(f) = (1/2 rho U B chi(f))^2 sum_{n = u, w} S_n(f) G_n^T W(C_n f / U) G_n,   G_n = phi B0[:, n]
+//! ```
+//!
+//! (u and w uncorrelated, Davenport's coherence `exp(-C_n f |s1 - s2| / U)` integrated exactly
+//! for shapes linear between nodes, [`coherence`]; a section has unit length), the transfer
+//! function with the model's own self-excited forces at each frequency (`K = B omega / U`)
+//!
+//! ```text
+//! H(omega) = [K_s - K_ae(U, K) - omega^2 M + i omega (C_s - C_ae(U, K))]^-1
+//! ```
+//!
+//! (the matrices of the flutter sweep, [`crate::flutter::Aeroelastic::matrices`]), the response
+//! `S_eta = H S_Q H^H` and at a position `x` `S_d(f) = phi_d(x)^T S_eta phi_d(x)` for `d` =
+//! lateral, vertical, torsion, all one-sided per Hz (Strømmen, *Theory of Bridge Aerodynamics*,
+//! 2nd ed. 2010, Ch. 6-7; Jain, Jones & Scanlan, J. Wind Eng. Ind. Aerodyn. 60 (1996) 69-80).
+//! `sigma^2 = int S df` and `m2 = int f^2 S df` by the trapezoid rule on a linear frequency grid,
+//! the peak by Davenport's factor ([`peak`]). At or above the flutter speed there is no
+//! stationary response: no RMS (`null`), with a note naming the flutter speed.
+
+pub mod coherence;
+pub mod load;
+pub mod peak;
+pub mod response;
+pub mod spectrum;
+
+use serde::{Deserialize, Serialize};
+
+pub use crate::aero::StaticCoefficients;
+use crate::error::FieldError;
+use crate::fields::{self, num};
+
+pub use response::{buffeting, BuffetingResult, Geometry, Motion, Point, PointSpectrum, Span, Spectra};
+
+/// Largest `buffeting.frequency_hz.count` accepted: 20 000 frequencies (the IABSE suspension
+/// bridge step resolves its resonant peaks with 3000; the cost grows linearly with the count).
+pub const MAX_FREQUENCIES: usize = 20_000;
+/// Largest number of `buffeting.wind_speeds`.
+pub const MAX_BUFFETING_SPEEDS: usize = 200;
+/// Largest number of `buffeting.positions`.
+pub const MAX_POSITIONS: usize = 200;
+
+/// Turbulence spectrum.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Spectrum {
+    /// von Karman's ([`spectrum`]).
+    #[default]
+    VonKarman,
+    /// Kaimal's ([`spectrum`]).
+    Kaimal,
+}
+
+impl fields::Choice for Spectrum {
+    const ALL: &'static [Spectrum] = &[Spectrum::VonKarman, Spectrum::Kaimal];
+}
+
+/// A value for each turbulence component.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Components {
+    /// Along-wind component u.
+    pub u: f64,
+    /// Vertical component w (up).
+    pub w: f64,
+}
+
+/// The turbulent wind field.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Turbulence {
+    /// Spectrum: von Karman (default) or Kaimal.
+    #[serde(default)]
+    pub spectrum: Spectrum,
+    /// Turbulence intensities I_u, I_w [-] (sigma = I U); 0 leaves that component out.
+    pub intensity: Components,
+    /// Integral length scales L_u, L_w [m].
+    pub length_scale: Components,
+    /// Davenport's decay constants C_u, C_w [-] of the coherence `exp(-C f |s1 - s2| / U)`
+    /// along the span; absent: fully coherent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coherence_decay: Option<Components>,
+}
+
+/// Aerodynamic admittance kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AdmittanceKind {
+    /// chi = 1.
+    #[default]
+    None,
+    /// chi = 2 (lambda - 1 + e^-lambda) / lambda^2, lambda = c f B / U.
+    Exponential,
+}
+
+impl fields::Choice for AdmittanceKind {
+    const ALL: &'static [AdmittanceKind] = &[AdmittanceKind::None, AdmittanceKind::Exponential];
+}
+
+/// Aerodynamic admittance on the load amplitude.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Admittance {
+    /// `none` (default) or `exponential`.
+    #[serde(default)]
+    pub kind: AdmittanceKind,
+    /// Decay c [-] of the exponential admittance (required with it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub decay: Option<f64>,
+}
+
+impl Admittance {
+    /// The exponential decay, `None` for chi = 1.
+    pub fn decay(&self) -> Option<f64> {
+        match self.kind {
+            AdmittanceKind::None => None,
+            AdmittanceKind::Exponential => self.decay,
+        }
+    }
+}
+
+/// Linear frequency grid of the spectra f [Hz].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrequencyRange {
+    /// Lowest frequency f_0 [Hz] (above 0)
+    #[serde(default = "default_from")]
+    pub from: f64,
+    /// Highest frequency f_1 [Hz]
+    #[serde(default = "default_to")]
+    pub to: f64,
+    /// Number of frequencies [-]
+    #[serde(default = "default_count")]
+    pub count: usize,
+}
+
+fn default_from() -> f64 {
+    fields::default_of("buffeting.frequency_hz.from")
+}
+fn default_to() -> f64 {
+    fields::default_of("buffeting.frequency_hz.to")
+}
+fn default_count() -> usize {
+    fields::default_of("buffeting.frequency_hz.count") as usize
+}
+fn default_duration() -> f64 {
+    fields::default_of("buffeting.duration_s")
+}
+
+impl Default for FrequencyRange {
+    fn default() -> Self {
+        FrequencyRange { from: default_from(), to: default_to(), count: default_count() }
+    }
+}
+
+impl FrequencyRange {
+    /// The frequencies f_k [Hz], equally spaced from `from` to `to`.
+    pub fn grid(&self) -> Vec<f64> {
+        let n = self.count.max(2);
+        (0..n).map(|k| self.from + (self.to - self.from) * k as f64 / (n - 1) as f64).collect()
+    }
+}
+
+/// The `buffeting` block of a model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Buffeting {
+    /// Mean wind speeds U [m/s] at which the response is computed.
+    pub wind_speeds: Vec<f64>,
+    /// The turbulent wind field.
+    pub turbulence: Turbulence,
+    /// Static coefficients at the mean angle (the fields and convention of `derivatives.quasi_steady`).
+    pub static_coefficients: StaticCoefficients,
+    /// Aerodynamic admittance (default none: chi = 1).
+    #[serde(default)]
+    pub admittance: Admittance,
+    /// The frequency grid (default 0.0001 to 1 Hz, 2000 frequencies).
+    #[serde(default)]
+    pub frequency_hz: FrequencyRange,
+    /// Positions along the span y [m] (the model's own coordinates) where the response is
+    /// given; absent: mid-span. A section has one point.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub positions: Vec<f64>,
+    /// Wind speed U [m/s] of the response spectra in the result; absent: the highest below flutter.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spectra_wind_speed: Option<f64>,
+    /// Duration T [s] of the expected peak.
+    #[serde(default = "default_duration")]
+    pub duration_s: f64,
+}
+
+impl Buffeting {
+    /// Every problem of the block that needs no other part of the model, with its path, and its
+    /// warnings: each number by its field rule, at least one component with turbulence, the
+    /// frequency grid, the sizes, the spectra's wind speed among the wind speeds.
+    pub fn check(&self) -> (Vec<FieldError>, Vec<String>) {
+        const P: &str = "buffeting";
+        let mut e: Vec<FieldError> = Vec::new();
+        let mut warnings = Vec::new();
+        if self.wind_speeds.is_empty() {
+            e.push(FieldError::new("buffeting.wind_speeds", "[]", "must list at least one wind speed [m/s]"));
+        }
+        if self.wind_speeds.len() > MAX_BUFFETING_SPEEDS {
+            e.push(FieldError::new("buffeting.wind_speeds", format!("{} speeds", self.wind_speeds.len()), format!("at most {MAX_BUFFETING_SPEEDS}")));
+        }
+        for (i, &u) in self.wind_speeds.iter().enumerate() {
+            e.extend(fields::check_at("buffeting.wind_speeds", format!("{P}.wind_speeds[{i}]"), u));
+        }
+        let t = &self.turbulence;
+        for (name, c) in [("intensity", Some(t.intensity)), ("length_scale", Some(t.length_scale)), ("coherence_decay", t.coherence_decay)] {
+            if let Some(c) = c {
+                for (k, v) in [("u", c.u), ("w", c.w)] {
+                    e.extend(fields::check(&format!("{P}.turbulence.{name}.{k}"), v));
+                }
+            }
+        }
+        if t.intensity.u == 0.0 && t.intensity.w == 0.0 {
+            e.push(FieldError::new("buffeting.turbulence.intensity", "u = 0, w = 0", "at least one component needs turbulence (an intensity above 0)"));
+        }
+        for (k, v) in [("u", t.intensity.u), ("w", t.intensity.w)] {
+            if v > 0.5 {
+                warnings.push(format!("buffeting.turbulence.intensity.{k} = {}: above 0.5, beyond any terrain's (EN 1991-1-4 gives at most about 0.35); is it in % ?", num(v)));
+            }
+        }
+        let c = &self.static_coefficients;
+        for (name, v) in [
+            ("depth_ratio", c.depth_ratio),
+            ("drag", c.drag),
+            ("drag_slope", c.drag_slope),
+            ("lift", c.lift),
+            ("lift_slope", c.lift_slope),
+            ("moment", c.moment),
+            ("moment_slope", c.moment_slope),
+        ] {
+            e.extend(fields::check(&format!("{P}.static_coefficients.{name}"), v));
+        }
+        match (self.admittance.kind, self.admittance.decay) {
+            (AdmittanceKind::Exponential, None) => {
+                e.push(FieldError::new("buffeting.admittance.decay", "missing", "is required with kind = exponential"))
+            }
+            (AdmittanceKind::Exponential, Some(d)) => e.extend(fields::check("buffeting.admittance.decay", d)),
+            (AdmittanceKind::None, Some(d)) => {
+                warnings.push(format!("buffeting.admittance.decay = {} is not used: admittance.kind is none (chi = 1)", num(d)))
+            }
+            (AdmittanceKind::None, None) => {}
+        }
+        let f = &self.frequency_hz;
+        e.extend(fields::check("buffeting.frequency_hz.from", f.from));
+        e.extend(fields::check("buffeting.frequency_hz.to", f.to));
+        if f.to.is_finite() && f.from.is_finite() && f.to <= f.from {
+            e.push(FieldError::new("buffeting.frequency_hz.to", num(f.to), format!("must be above frequency_hz.from ({})", num(f.from))));
+        }
+        if f.count < 2 {
+            e.push(FieldError::new("buffeting.frequency_hz.count", f.count, "must be at least 2 (the trapezoid rule needs two frequencies)"));
+        }
+        if f.count > MAX_FREQUENCIES {
+            e.push(FieldError::new("buffeting.frequency_hz.count", f.count, format!("at most {MAX_FREQUENCIES} frequencies")));
+        }
+        if self.positions.len() > MAX_POSITIONS {
+            e.push(FieldError::new("buffeting.positions", format!("{} positions", self.positions.len()), format!("at most {MAX_POSITIONS}")));
+        }
+        for (i, &y) in self.positions.iter().enumerate() {
+            e.extend(fields::check_at("buffeting.positions", format!("{P}.positions[{i}]"), y));
+        }
+        if let Some(u) = self.spectra_wind_speed {
+            if !self.wind_speeds.contains(&u) {
+                e.push(FieldError::new("buffeting.spectra_wind_speed", num(u), "must be one of buffeting.wind_speeds"));
+            }
+        }
+        e.extend(fields::check("buffeting.duration_s", self.duration_s));
+        (e, warnings)
+    }
+
+    /// The checks against the modes' frequencies `modes` [Hz] (those the response is computed
+    /// on): the grid must reach above the highest and start below the lowest, else the resonant
+    /// response of a mode is missed.
+    pub fn check_modes(&self, modes: &[f64]) -> Vec<FieldError> {
+        let f = &self.frequency_hz;
+        let mut e = Vec::new();
+        let (lo, hi) = modes.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        if hi > 0.0 && f.to < 1.2 * hi {
+            e.push(FieldError::new(
+                "buffeting.frequency_hz.to",
+                num(f.to),
+                format!("misses the modes: must reach 1.2 times the highest mode frequency ({hi:.4} Hz), so that its resonant peak is inside the grid"),
+            ));
+        }
+        if lo.is_finite() && f.from > 0.5 * lo {
+            e.push(FieldError::new(
+                "buffeting.frequency_hz.from",
+                num(f.from),
+                format!("misses the modes: must be at most half the lowest mode frequency ({lo:.4} Hz)"),
+            ));
+        }
+        let df = (f.to - f.from) / (f.count.max(2) - 1) as f64;
+        if lo.is_finite() && df > 0.5 * lo {
+            e.push(FieldError::new(
+                "buffeting.frequency_hz.count",
+                f.count,
+                format!("gives a step of {df:.4} Hz, above half the lowest mode frequency ({lo:.4} Hz): the grid cannot resolve the modes"),
+            ));
+        }
+        e
+    }
+}

@@ -1,0 +1,284 @@
+//! The buffeting response of one model on its generalised coordinates (module docs of
+//! [`crate::buffeting`]): the load spectra, the transfer function with the self-excited forces
+//! at each frequency, RMS, peaks and spectra at the requested positions.
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+use super::coherence::Kernel;
+use super::load::{admittance, load_matrix};
+use super::peak::peak_factor;
+use super::spectrum::{spectrum, Component};
+use super::Buffeting;
+use crate::flutter::Aeroelastic;
+use crate::Result;
+
+/// How the load is integrated along the span.
+pub enum Span {
+    /// A section: unit length, the coordinates themselves; `shape[d][j]` is the component `d`
+    /// (`p, h, alpha`) of coordinate `j`.
+    Unit,
+    /// Shapes linear between nodes at `positions` [m]: `shapes[d]` is nodes x coordinates for
+    /// component `d` (`p, h, alpha`).
+    Nodes {
+        /// Node positions along the span y [m], increasing.
+        positions: Vec<f64>,
+        /// Component `p`, `h`, `alpha` of each coordinate at each node.
+        shapes: [DMatrix<f64>; 3],
+    },
+}
+
+/// What the response needs of a model: its aeroelastic system, the width and axis of its
+/// forces, its span and the shapes at the response positions.
+pub struct Geometry<'a> {
+    /// The flutter sweep's system (its matrices at any `U`, `K`).
+    pub system: &'a dyn Aeroelastic,
+    /// Deck width B [m]
+    pub width: f64,
+    /// Axis of the coordinates' heave and rotation a [half-widths behind mid-width]
+    pub axis_offset: f64,
+    /// Air density rho [kg/m^3]
+    pub air_density: f64,
+    /// The load's span.
+    pub span: Span,
+    /// Response positions y [m] and, at each, the components `p, h, alpha` of every coordinate.
+    pub points: Vec<(f64, [DVector<f64>; 3])>,
+    /// Whether the model has a lateral degree of freedom (else `lateral` is left out).
+    pub lateral: bool,
+    /// The flutter speed U_F [m/s] (its `critical_wind_speed`), if any.
+    pub flutter_speed: Option<f64>,
+}
+
+/// Lateral, vertical and torsional values at each wind speed (`null` where not computed).
+#[derive(Clone, Debug, Serialize)]
+pub struct Motion {
+    /// Lateral (downwind) p [m]; absent for a section without sway.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<Vec<Option<f64>>>,
+    /// Vertical (up) h [m].
+    pub vertical: Vec<Option<f64>>,
+    /// Torsion (nose-up) alpha [rad].
+    pub torsion: Vec<Option<f64>>,
+}
+
+/// The response at one position.
+#[derive(Clone, Debug, Serialize)]
+pub struct Point {
+    /// Position along the span y [m] (0 for a section).
+    pub position: f64,
+    /// Standard deviation sigma [m, rad] at each wind speed.
+    pub rms: Motion,
+    /// Expected peak g sigma [m, rad] over `duration_s` (Davenport) at each wind speed.
+    pub peak: Motion,
+    /// Zero up-crossing rate nu = sqrt(m2/m0) [Hz] at each wind speed.
+    pub crossing_rate_hz: Motion,
+}
+
+/// The response spectra at one position.
+#[derive(Clone, Debug, Serialize)]
+pub struct PointSpectrum {
+    /// Position y [m].
+    pub position: f64,
+    /// Lateral S_p [m^2/Hz]; absent without sway.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<Vec<f64>>,
+    /// Vertical S_h [m^2/Hz].
+    pub vertical: Vec<f64>,
+    /// Torsion S_alpha [rad^2/Hz].
+    pub torsion: Vec<f64>,
+}
+
+/// One-sided response spectra at one wind speed.
+#[derive(Clone, Debug, Serialize)]
+pub struct Spectra {
+    /// Wind speed U [m/s].
+    pub wind_speed: f64,
+    /// Frequencies f [Hz].
+    pub frequency_hz: Vec<f64>,
+    /// At each position.
+    pub points: Vec<PointSpectrum>,
+}
+
+/// The frequency grid used, stated in the result.
+#[derive(Clone, Debug, Serialize)]
+pub struct Grid {
+    /// Lowest frequency [Hz].
+    pub from: f64,
+    /// Highest frequency [Hz].
+    pub to: f64,
+    /// Number of frequencies.
+    pub count: usize,
+    /// How the spectra are integrated.
+    pub rule: &'static str,
+}
+
+/// The buffeting part of a run.
+#[derive(Clone, Debug, Serialize)]
+pub struct BuffetingResult {
+    /// Wind speeds U [m/s].
+    pub wind_speed: Vec<f64>,
+    /// The frequency grid.
+    pub frequency_hz: Grid,
+    /// Duration T [s] of the peaks.
+    pub duration_s: f64,
+    /// The response at each position.
+    pub points: Vec<Point>,
+    /// Response spectra at `spectra.wind_speed`; absent when every wind speed is at or above flutter.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectra: Option<Spectra>,
+    /// Why a value is `null` (a wind speed at or above flutter, a peak factor that does not apply).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
+}
+
+/// Accumulated `int S df` and `int f^2 S df` of the three components at one point.
+#[derive(Clone, Copy, Default)]
+struct Moments {
+    m0: [f64; 3],
+    m2: [f64; 3],
+}
+
+/// The buffeting response of `geometry` to the wind field of `input`.
+pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResult> {
+    let g = geometry;
+    let n = g.system.dim();
+    let b0 = load_matrix(&input.static_coefficients, g.width, g.axis_offset);
+    // G_c: the load shape of component c (u, w) on each coordinate, nodes x coordinates.
+    let load_shapes: [DMatrix<f64>; 2] = std::array::from_fn(|c| match &g.span {
+        Span::Unit => DMatrix::from_fn(1, n, |_, j| (0..3).map(|d| g.points[0].1[d][j] * b0[(d, c)]).sum()),
+        Span::Nodes { shapes, .. } => shapes[0].clone() * b0[(0, c)] + &shapes[1] * b0[(1, c)] + &shapes[2] * b0[(2, c)],
+    });
+    let freqs = input.frequency_hz.grid();
+    let df = (input.frequency_hz.to - input.frequency_hz.from) / (freqs.len() - 1) as f64;
+    let t = &input.turbulence;
+    let components = [(Component::U, t.intensity.u, t.length_scale.u, t.coherence_decay.map(|c| c.u)), (Component::W, t.intensity.w, t.length_scale.w, t.coherence_decay.map(|c| c.w))];
+    let speeds = &input.wind_speeds;
+    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf);
+    let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
+    let mut notes = Vec::new();
+    let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
+    let mut spectra: Option<Spectra> = None;
+    let mut wg = DMatrix::zeros(0, 0);
+    let mut column = Vec::new();
+    for &u in speeds {
+        if !below(u) {
+            let uf = g.flutter_speed.unwrap_or(u);
+            notes.push(format!("U = {u} m/s: at or above the flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"));
+            moments.iter_mut().for_each(|m| m.push(None));
+            continue;
+        }
+        let keep = spectra_speed == Some(u);
+        let mut kept: Vec<[Vec<f64>; 3]> = if keep { vec![Default::default(); g.points.len()] } else { Vec::new() };
+        let mut acc = vec![Moments::default(); g.points.len()];
+        let q = 0.5 * g.air_density * u * g.width;
+        for (k, &f) in freqs.iter().enumerate() {
+            let chi = admittance(input.admittance.decay(), f * g.width / u);
+            let mut sq = DMatrix::<f64>::zeros(n, n);
+            for (c, &(comp, intensity, length, decay)) in components.iter().enumerate() {
+                if intensity == 0.0 {
+                    continue;
+                }
+                let s = spectrum(t.spectrum, comp, intensity * u, length, u, f);
+                let gc = &load_shapes[c];
+                let part = match &g.span {
+                    Span::Unit => gc.transpose() * gc,
+                    Span::Nodes { positions, .. } => {
+                        let kernel = Kernel::new(positions, decay.unwrap_or(0.0) * f / u);
+                        wg.resize_mut(gc.nrows(), n, 0.0);
+                        column.resize(gc.nrows(), 0.0);
+                        for j in 0..n {
+                            kernel.apply(gc.column(j).as_slice(), &mut column);
+                            wg.column_mut(j).copy_from_slice(&column);
+                        }
+                        gc.transpose() * &wg
+                    }
+                };
+                sq += part * s;
+            }
+            sq *= (q * chi) * (q * chi);
+            let omega = 2.0 * std::f64::consts::PI * f;
+            let m = g.system.matrices(u, g.width * omega / u)?;
+            let a = DMatrix::from_fn(n, n, |i, j| Complex::new(m.stiffness[(i, j)] - omega * omega * m.mass[(i, j)], omega * m.damping[(i, j)]));
+            let h = a.try_inverse().ok_or_else(|| {
+                crate::Error::numerical("buffeting", format!("the impedance matrix is singular at U = {u} m/s, f = {f} Hz"))
+            })?;
+            let se = &h * sq.map(|x| Complex::new(x, 0.0)) * h.adjoint();
+            let w = if k == 0 || k + 1 == freqs.len() { 0.5 * df } else { df };
+            for (p, (_, shape)) in g.points.iter().enumerate() {
+                for d in 0..3 {
+                    let phi = shape[d].map(|x| Complex::new(x, 0.0));
+                    let s = (phi.transpose() * &se * &phi)[(0, 0)].re;
+                    if !s.is_finite() {
+                        return Err(crate::Error::numerical("buffeting", format!("a non-finite response spectrum at U = {u} m/s, f = {f} Hz")));
+                    }
+                    acc[p].m0[d] += w * s;
+                    acc[p].m2[d] += w * f * f * s;
+                    if keep {
+                        kept[p][d].push(s);
+                    }
+                }
+            }
+        }
+        for (p, a) in acc.into_iter().enumerate() {
+            moments[p].push(Some(a));
+        }
+        if keep {
+            spectra = Some(Spectra {
+                wind_speed: u,
+                frequency_hz: freqs.clone(),
+                points: g
+                    .points
+                    .iter()
+                    .zip(kept)
+                    .map(|((y, _), [p, h, a])| PointSpectrum { position: *y, lateral: g.lateral.then_some(p), vertical: h, torsion: a })
+                    .collect(),
+            });
+        }
+    }
+    let names = ["lateral", "vertical", "torsion"];
+    let points = g
+        .points
+        .iter()
+        .zip(&moments)
+        .map(|((y, _), ms)| {
+            let series = |f: &dyn Fn(&Moments, usize) -> Option<f64>| -> [Vec<Option<f64>>; 3] {
+                std::array::from_fn(|d| ms.iter().map(|m| m.as_ref().and_then(|m| f(m, d))).collect())
+            };
+            let rms = series(&|m, d| Some(m.m0[d].max(0.0).sqrt()));
+            let nu = series(&|m, d| (m.m0[d] > 0.0).then(|| (m.m2[d] / m.m0[d]).sqrt()));
+            let mut peak: [Vec<Option<f64>>; 3] = Default::default();
+            for d in 0..3 {
+                for (i, m) in ms.iter().enumerate() {
+                    let value = match (m, nu[d][i]) {
+                        (Some(m), Some(rate)) => match peak_factor(rate, input.duration_s) {
+                            Ok(gf) => Some(gf * m.m0[d].sqrt()),
+                            Err(why) => {
+                                if d > 0 || g.lateral {
+                                    notes.push(format!("y = {y} m, {} at U = {} m/s: no peak, {why}", names[d], speeds[i]));
+                                }
+                                None
+                            }
+                        },
+                        _ => None,
+                    };
+                    peak[d].push(value);
+                }
+            }
+            let motion = |[p, h, a]: [Vec<Option<f64>>; 3]| Motion { lateral: g.lateral.then_some(p), vertical: h, torsion: a };
+            Point { position: *y, rms: motion(rms), peak: motion(peak), crossing_rate_hz: motion(nu) }
+        })
+        .collect();
+    Ok(BuffetingResult {
+        wind_speed: speeds.clone(),
+        frequency_hz: Grid {
+            from: input.frequency_hz.from,
+            to: input.frequency_hz.to,
+            count: freqs.len(),
+            rule: "linear spacing, trapezoid rule",
+        },
+        duration_s: input.duration_s,
+        points,
+        spectra,
+        notes,
+    })
+}
