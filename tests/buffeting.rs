@@ -1,0 +1,371 @@
+//! Buffeting (issue 23) against independent values: closed forms, the spectra's integrals, the
+//! coherence integral against a finer mesh and direct quadrature, full coherence against the
+//! section, scaling, mirroring, bad input, and the IABSE Task Group 3.1 buffeting steps 11a
+//! (flat-plate section) and 11c (three-degree-of-freedom Great Belt section).
+//!
+//! Benchmark values: Diana et al., "IABSE Task Group 3.1 benchmark results", Struct. Eng. Int.
+//! 30(3) (2020), as transcribed in the public wawi package's tests (github.com/knutankv/wawi,
+//! commit 395f0fd8e2196194a5fa56490890e93446e9a65d, tests/test_IABSE_step11a.py and
+//! tests/test_IABSE_step11c.py, `test_RMS_response` and `test_response_spectra`); only the
+//! numbers and the model data are taken, no code. Their torsion is given as `alpha B/2` [m].
+
+use serde_json::{json, Value};
+use stripflutter::analysis::{parse, run};
+use stripflutter::buffeting::coherence::Kernel;
+use stripflutter::buffeting::spectrum::{spectrum, Component};
+use stripflutter::buffeting::Spectrum;
+
+fn run_json(model: &Value) -> Value {
+    let (m, _) = parse(model).unwrap_or_else(|e| panic!("{e}"));
+    serde_json::to_value(run(&m, &mut |_| true).unwrap_or_else(|e| panic!("{e}"))).unwrap()
+}
+
+fn series(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+/// Half-width of the Great Belt deck, B/2 = 15.5 m: the benchmark's torsion is `alpha B/2`.
+const HALF_WIDTH: f64 = 15.5;
+
+/// The IABSE 11a section: the Great Belt deck's data (wawi tests/models/model_11a: 22740 kg/m,
+/// 2.47e6 kg m2/m, stiffnesses 8977.39 N/m/m and 7.536e6 N m/m, i.e. 0.1000 and 0.2780 Hz,
+/// damping 0.3 %, B 31 m, air 1.22 kg/m3), flat-plate derivatives (exact Theodorsen) and the
+/// thin plate's static slopes 2 pi, pi/2; w turbulence only (I_w 0.05, L_w 20 m, von Karman),
+/// the admittance `davenport(fred)` with c = 7.
+fn iabse_11a(speeds: &[f64]) -> Value {
+    let fh = (8977.39216323088_f64 / 22740.0).sqrt() / (2.0 * std::f64::consts::PI);
+    let ft = (7536093.564553846_f64 / 2.47e6).sqrt() / (2.0 * std::f64::consts::PI);
+    json!({"section": {"width": 31.0, "mass": 22740.0, "mass_moment": 2.47e6, "heave_frequency_hz": fh, "torsion_frequency_hz": ft,
+                       "heave_damping_ratio": 0.003, "torsion_damping_ratio": 0.003},
+           "air_density": 1.22, "derivatives": {"theodorsen": "exact"},
+           "wind_speed": {"from": 5.0, "to": 85.0, "step": 1.0},
+           "buffeting": {"wind_speeds": speeds,
+               "turbulence": {"spectrum": "von_karman", "intensity": {"u": 0.0, "w": 0.05}, "length_scale": {"u": 200.0, "w": 20.0}},
+               "static_coefficients": {"depth_ratio": 4.0 / 31.0, "drag": 0.0, "lift_slope": 2.0 * std::f64::consts::PI,
+                                       "moment_slope": std::f64::consts::FRAC_PI_2},
+               "admittance": {"kind": "exponential", "decay": 7.0},
+               "frequency_hz": {"from": 0.001, "to": 1.0, "count": 7993}, "spectra_wind_speed": 45.0}})
+}
+
+/// 11a: the benchmark's spread, vertical RMS within 10 % (5-10 % among the participants), torsion within 20 % (10-25 %).
+const STEP_11A_VERTICAL: f64 = 0.10;
+/// See [`STEP_11A_VERTICAL`].
+const STEP_11A_TORSION: f64 = 0.20;
+/// 11c and 2a: 15 % on every RMS (the participants' 5-15 %, torsion 10-20 %).
+const STEP_11C: f64 = 0.15;
+
+/// The spectra at 0.234 and 0.278 Hz lie on the flank and top of the in-wind torsion peak, which
+/// moves with the in-wind torsion frequency (this tool's flutter speed with exact C(k) is 77.24
+/// m/s, the benchmark's 77.45): 15 % there (measured: -11.7 % vertical at 0.278 Hz, +10.8 %
+/// torsion at 0.234 Hz), the RMS tolerances elsewhere.
+const SPECTRUM_NEAR_TORSION: f64 = 0.15;
+
+fn within(what: &str, got: f64, expected: f64, tolerance: f64) {
+    let e = (got - expected).abs() / expected.abs();
+    eprintln!("{what}: {got:.4} against {expected:.4} ({:+.1} %)", 100.0 * (got - expected) / expected);
+    assert!(e <= tolerance, "{what}: {got} against {expected}, off by {:.1} % > {:.0} %", 100.0 * e, 100.0 * tolerance);
+}
+
+#[test]
+fn iabse_step_11a_flat_plate_section() {
+    let speeds = [15.0, 30.0, 45.0, 60.0, 75.0];
+    let r = run_json(&iabse_11a(&speeds));
+    let p = &r["buffeting"]["points"][0];
+    assert!(p["rms"].get("lateral").is_none(), "a 2-DOF section has no lateral response");
+    let vertical = [0.2603, 0.778, 1.3404, 2.1601, 4.4848];
+    let torsion = [0.0419, 0.2027, 0.4792, 0.9306, 2.8414];
+    let (v, t) = (series(&p["rms"]["vertical"]), series(&p["rms"]["torsion"]));
+    for i in 0..speeds.len() {
+        within(&format!("11a vertical at {} m/s", speeds[i]), v[i], vertical[i], STEP_11A_VERTICAL);
+        within(&format!("11a torsion at {} m/s", speeds[i]), t[i] * HALF_WIDTH, torsion[i], STEP_11A_TORSION);
+    }
+    // The response spectra at 45 m/s (test_response_spectra): the frequencies lie on the grid.
+    let s = &r["buffeting"]["spectra"];
+    assert_eq!(s["wind_speed"], 45.0);
+    let f = series(&s["frequency_hz"]);
+    let sv = series(&s["points"][0]["vertical"]);
+    let st = series(&s["points"][0]["torsion"]);
+    let at = [0.001, 0.01, 0.052, 0.1, 0.2, 0.234, 0.278, 0.3, 0.35];
+    let vertical = [5.60, 5.40, 7.45, 34.3, 0.341, 0.250, 0.0167, 0.00585, 0.00278];
+    let torsion = [0.115, 0.108, 0.0846, 0.00155, 0.285, 1.11, 0.706, 0.152, 0.0207];
+    for (i, fk) in at.iter().enumerate() {
+        let k = f.iter().position(|x| (x - fk).abs() < 1e-9).unwrap();
+        let resonant = (0.2..0.3).contains(fk);
+        let (tv, tt) = if resonant { (SPECTRUM_NEAR_TORSION, SPECTRUM_NEAR_TORSION) } else { (STEP_11A_VERTICAL, STEP_11A_TORSION) };
+        within(&format!("11a S_z at {fk} Hz"), sv[k], vertical[i], tv);
+        within(&format!("11a S_theta (B/2)^2 at {fk} Hz"), st[k] * HALF_WIDTH * HALF_WIDTH, torsion[i], tt);
+    }
+}
+
+#[test]
+fn iabse_step_11c_great_belt_section_preset() {
+    let model = stripflutter::model::examples::example("great-belt-section").unwrap();
+    let r = run_json(&model);
+    let p = &r["buffeting"]["points"][0];
+    let speeds = [15.0, 30.0, 45.0, 60.0];
+    let lateral = [0.0952, 0.4319, 0.99, 1.7349];
+    let vertical = [0.173, 0.5596, 0.9888, 1.5557];
+    let torsion = [0.0211, 0.1134, 0.2984, 0.7181];
+    let (l, v, t) = (series(&p["rms"]["lateral"]), series(&p["rms"]["vertical"]), series(&p["rms"]["torsion"]));
+    for i in 0..4 {
+        within(&format!("11c lateral at {} m/s", speeds[i]), l[i], lateral[i], STEP_11C);
+        within(&format!("11c vertical at {} m/s", speeds[i]), v[i], vertical[i], STEP_11C);
+        within(&format!("11c torsion at {} m/s", speeds[i]), t[i] * HALF_WIDTH, torsion[i], STEP_11C);
+    }
+}
+
+/// At and above the flutter speed there is no RMS, and a note names U_F.
+#[test]
+fn no_rms_at_or_above_flutter() {
+    let r = run_json(&iabse_11a(&[45.0, 80.0]));
+    let uf = r["flutter"]["critical_wind_speed"].as_f64().unwrap();
+    assert!(uf > 45.0 && uf < 80.0, "{uf}");
+    let p = &r["buffeting"]["points"][0];
+    assert!(p["rms"]["vertical"][0].is_number() && p["rms"]["vertical"][1].is_null() && p["peak"]["torsion"][1].is_null());
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains("80") && notes.contains(&format!("{uf:.2}")), "{notes}");
+}
+
+/// `int_0^inf S(f) df = sigma^2` for every spectrum, by the substitution f = e^x (Simpson on
+/// x from ln 1e-9 to ln 1e9, 20000 panels; the tails beyond hold below 1e-5 of sigma^2).
+#[test]
+fn spectra_integrate_to_the_variance() {
+    let (sigma, length, u) = (2.0, 50.0, 20.0);
+    let n = 20000;
+    let (a, b) = ((1e-9f64).ln(), (1e9f64).ln());
+    let h = (b - a) / n as f64;
+    for kind in [Spectrum::VonKarman, Spectrum::Kaimal] {
+        for c in [Component::U, Component::W] {
+            let g = |x: f64| {
+                let f = x.exp();
+                f * spectrum(kind, c, sigma, length, u, f)
+            };
+            let mut s = g(a) + g(b);
+            for i in 1..n {
+                s += if i % 2 == 1 { 4.0 } else { 2.0 } * g(a + i as f64 * h);
+            }
+            let integral = s * h / 3.0;
+            // von Karman's published constants (70.8, 755.2, 283.2) normalise it to 1 - 4e-5.
+            assert!((integral / (sigma * sigma) - 1.0).abs() < 2e-4, "{kind:?} {c:?}: {}", integral / (sigma * sigma));
+        }
+    }
+}
+
+/// The benchmark's spectrum value (IABSE report, in wawi's test_mean_speed_45): S_w = 5.26
+/// m^2/s^2/Hz at 45 m/s, 0.278 Hz, I_w 0.05, L_w 20 m (to the 3 digits given); S_u = 7.2139.
+#[test]
+fn von_karman_at_the_benchmark_point() {
+    let sw = spectrum(Spectrum::VonKarman, Component::W, 0.05 * 45.0, 20.0, 45.0, 0.278);
+    let su = spectrum(Spectrum::VonKarman, Component::U, 0.10 * 45.0, 200.0, 45.0, 0.278);
+    assert!((sw - 5.2599).abs() < 5e-3 * 5.2599, "{sw}");
+    assert!((su - 7.2139).abs() < 5e-3 * 7.2139, "{su}");
+}
+
+/// Tolerance of the single-degree-of-freedom closed form: the grid has 20 frequencies per
+/// half-power width and its truncation at 1 Hz leaves 4e-6 of the variance; 2e-3 covers the
+/// trapezoid rule on the resonance and the load's departure from white (2e-5).
+const SDOF_TOLERANCE: f64 = 2e-3;
+
+/// A single-degree-of-freedom oscillator under a white-noise load: `sigma^2 = pi S0 / (c k)`
+/// with `S0` two-sided per rad/s (Crandall & Mark, *Random Vibration in Mechanical Systems*,
+/// 1963, Eq. 2.32; Newland, *Random Vibrations*, 3rd ed., Eq. 14.5). The one-sided spectrum per
+/// Hz is `G(f) = 4 pi S0` (two sides, and `d omega = 2 pi df`), so `sigma^2 = G / (4 c k)`.
+/// The oscillator: a section's heave, with no self-excited forces (quasi-steady derivatives of
+/// a section with no slope and no drag) and a lift from w only; the load is white where
+/// `f L_w / U` is tiny (Kaimal with L_w = 1e-4 m: `G = (1/2 rho U B C_L')^2 A_w sigma_w^2 L_w / U`).
+#[test]
+fn sdof_under_white_noise() {
+    let (b, m, fh, zeta, u, iw, lw, rho, cl): (f64, f64, f64, f64, f64, f64, f64, f64, f64) = (10.0, 1000.0, 0.1, 0.01, 10.0, 0.1, 1e-4, 1.25, 2.0);
+    let model = json!({
+        "section": {"width": b, "mass": m, "mass_moment": 1.0e4, "heave_frequency_hz": fh, "torsion_frequency_hz": 0.5, "heave_damping_ratio": zeta},
+        "air_density": rho, "wind_speed": {"from": 5.0, "to": 20.0, "step": 5.0},
+        "derivatives": {"quasi_steady": {"depth_ratio": 0.1, "drag": 0.0, "lift_slope": 0.0, "moment_slope": 0.0}},
+        "buffeting": {"wind_speeds": [u], "turbulence": {"spectrum": "kaimal", "intensity": {"u": 0.0, "w": iw}, "length_scale": {"u": 1.0, "w": lw}},
+                      "static_coefficients": {"depth_ratio": 0.1, "drag": 0.0, "lift_slope": cl, "moment_slope": 0.0},
+                      "frequency_hz": {"from": 0.0001, "to": 1.0, "count": 20000}}
+    });
+    let r = run_json(&model);
+    let sigma = series(&r["buffeting"]["points"][0]["rms"]["vertical"])[0];
+    let w = 2.0 * std::f64::consts::PI * fh;
+    let (k, c) = (m * w * w, 2.0 * zeta * m * w);
+    let g = (0.5 * rho * u * b * cl).powi(2) * 9.4 * (iw * u).powi(2) * lw / u;
+    let s0 = g / (4.0 * std::f64::consts::PI);
+    let expected = (std::f64::consts::PI * s0 / (c * k)).sqrt();
+    assert!((sigma / expected - 1.0).abs() < SDOF_TOLERANCE, "sigma {sigma} against {expected}");
+    // No torsion load (C_M = C_M' = 0) and no coupling: no torsional response at all.
+    assert_eq!(series(&r["buffeting"]["points"][0]["rms"]["torsion"])[0], 0.0);
+}
+
+/// RMS is proportional to the intensity: doubling I_u and I_w doubles every RMS.
+#[test]
+fn rms_is_proportional_to_intensity() {
+    let mut model = stripflutter::model::examples::example("great-belt-section").unwrap();
+    model["buffeting"]["frequency_hz"]["count"] = json!(2000);
+    let once = run_json(&model);
+    model["buffeting"]["turbulence"]["intensity"] = json!({"u": 0.2, "w": 0.1});
+    let twice = run_json(&model);
+    for d in ["lateral", "vertical", "torsion"] {
+        let (a, b) = (series(&once["buffeting"]["points"][0]["rms"][d]), series(&twice["buffeting"]["points"][0]["rms"][d]));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((y / x - 2.0).abs() < 1e-12, "{d}: {x} -> {y}");
+        }
+    }
+}
+
+/// Full coherence along a uniform deck is the section: a modal model of length L whose two modes
+/// are uniform heave and uniform rotation (generalised masses m L and I L), without
+/// `coherence_decay`, responds exactly as the section of the same data (the forces, structural
+/// and self-excited, all scale with L).
+#[test]
+fn full_coherence_is_the_section() {
+    let section = iabse_11a(&[15.0, 45.0]);
+    let (l, nodes) = (500.0, 11);
+    let positions: Vec<f64> = (0..nodes).map(|i| l * i as f64 / (nodes - 1) as f64).collect();
+    let ones = vec![1.0; nodes];
+    let s = &section["section"];
+    let mut modal = section.clone();
+    modal.as_object_mut().unwrap().remove("section");
+    modal["modal"] = json!({"width": 31.0, "positions": positions, "integration": "consistent", "modes": [
+        {"name": "V1", "frequency_hz": s["heave_frequency_hz"], "generalized_mass": 22740.0 * l, "damping_ratio": 0.003, "vertical": ones},
+        {"name": "T1", "frequency_hz": s["torsion_frequency_hz"], "generalized_mass": 2.47e6 * l, "damping_ratio": 0.003, "torsion": ones}]});
+    modal["buffeting"]["positions"] = json!([0.0, 250.0, 500.0]);
+    let (a, b) = (run_json(&section), run_json(&modal));
+    for d in ["vertical", "torsion"] {
+        let x = series(&a["buffeting"]["points"][0]["rms"][d]);
+        for p in 0..3 {
+            let y = series(&b["buffeting"]["points"][p]["rms"][d]);
+            for (u, v) in x.iter().zip(&y) {
+                assert!((v / u - 1.0).abs() < 1e-9, "{d} at point {p}: section {u}, modal {v}");
+            }
+        }
+    }
+}
+
+/// Mirroring: on the symmetric great-belt-modal preset (half sines over the span), y and L - y
+/// respond alike; and the deck mirrored (positions measured from the other end) gives the same.
+#[test]
+fn mirrored_positions_respond_alike() {
+    let mut model = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    model["buffeting"]["positions"] = json!([406.0, 1218.0, 203.0, 1421.0]);
+    model["buffeting"]["frequency_hz"]["count"] = json!(2000);
+    let r = run_json(&model);
+    let p = &r["buffeting"]["points"];
+    for d in ["vertical", "torsion"] {
+        for (i, j) in [(0, 1), (2, 3)] {
+            let (a, b) = (series(&p[i]["rms"][d]), series(&p[j]["rms"][d]));
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x / y - 1.0).abs() < 1e-9, "{d}: {x} and {y}");
+            }
+        }
+    }
+}
+
+/// The node coordinates along the span of the IABSE 2a suspension bridge model (wawi
+/// tests/models/model_2a/element.json, commit 395f0fd): 71 nodes, 24-52 m apart (the 0.1 m
+/// steps at the towers, +-812 m, included).
+const NODES_2A: [f64; 71] = [
+    -1348.0, -1296.0, -1272.0, -1248.0, -1224.0, -1176.0, -1128.0, -1080.0, -1032.0, -984.0, -936.0, -888.0, -864.0, -840.0, -812.0, -811.9,
+    -784.0, -760.0, -736.0, -688.0, -640.0, -592.0, -544.0, -496.0, -448.0, -400.0, -352.0, -304.0, -256.0, -208.0, -160.0, -112.0, -88.0,
+    -64.0, -40.0, 0.0, 40.0, 64.0, 88.0, 112.0, 160.0, 208.0, 256.0, 304.0, 352.0, 400.0, 448.0, 496.0, 544.0, 592.0, 640.0, 688.0, 736.0,
+    760.0, 784.0, 812.0, 812.1, 840.0, 864.0, 888.0, 936.0, 984.0, 1032.0, 1080.0, 1128.0, 1176.0, 1224.0, 1248.0, 1272.0, 1296.0, 1348.0,
+];
+
+/// The span integral resolves the coherence whatever the node spacing: at 15 m/s, 0.28 Hz and
+/// C = 10 (`U / (C f)` = 5.4 m, far below the 24-52 m node spacing) the double integral of a
+/// shape linear between the 2a nodes equals the one on nodes 20 times finer (the same shape) to
+/// 1e-12, and a direct quadrature (Gauss-Legendre, 8 points on each of the 20 pieces per
+/// element) to [`DIRECT_QUADRATURE`]; a plain trapezoid over the nodes is far off (the issue: up
+/// to 20 %).
+#[test]
+fn coherence_integral_is_exact_for_linear_shapes() {
+    let a = 10.0 * 0.28 / 15.0;
+    let main = |y: f64| if y.abs() <= 812.0 { (std::f64::consts::PI * y / 1624.0).cos() } else { 0.0 };
+    let g: Vec<f64> = NODES_2A.iter().map(|&y| main(y)).collect();
+    let coarse = Kernel::new(&NODES_2A, a).quadratic(&g, &g);
+    // The same piecewise linear shape on 20 times finer nodes.
+    let mut fine_y = Vec::new();
+    let mut fine_g = Vec::new();
+    for e in 0..NODES_2A.len() - 1 {
+        for k in 0..20 {
+            let t = k as f64 / 20.0;
+            fine_y.push(NODES_2A[e] + t * (NODES_2A[e + 1] - NODES_2A[e]));
+            fine_g.push(g[e] + t * (g[e + 1] - g[e]));
+        }
+    }
+    fine_y.push(*NODES_2A.last().unwrap());
+    fine_g.push(*g.last().unwrap());
+    let fine = Kernel::new(&fine_y, a).quadratic(&fine_g, &fine_g);
+    assert!((coarse / fine - 1.0).abs() < 1e-12, "coarse {coarse}, fine {fine}");
+    // Direct quadrature on the fine pieces (the integrand is smooth on each pair of pieces).
+    let (x8, w8) = gauss8();
+    let mut pts = Vec::new();
+    for e in 0..fine_y.len() - 1 {
+        let (y0, y1) = (fine_y[e], fine_y[e + 1]);
+        let (g0, g1) = (fine_g[e], fine_g[e + 1]);
+        for i in 0..8 {
+            let t = 0.5 * (x8[i] + 1.0);
+            pts.push((y0 + t * (y1 - y0), (g0 + t * (g1 - g0)), 0.5 * w8[i] * (y1 - y0)));
+        }
+    }
+    let mut direct = 0.0;
+    for &(s1, g1, w1) in pts.iter().filter(|p| p.1 != 0.0) {
+        for &(s2, g2, w2) in pts.iter().filter(|p| p.1 != 0.0) {
+            direct += w1 * w2 * g1 * g2 * (-a * (s1 - s2).abs()).exp();
+        }
+    }
+    assert!((coarse / direct - 1.0).abs() < DIRECT_QUADRATURE, "coarse {coarse}, direct {direct}");
+    // The trapezoid over the nodes: sum w_k w_l g_k g_l exp(-a |s_k - s_l|).
+    let w: Vec<f64> = (0..NODES_2A.len())
+        .map(|k| 0.5 * (if k > 0 { NODES_2A[k] - NODES_2A[k - 1] } else { 0.0 } + if k + 1 < NODES_2A.len() { NODES_2A[k + 1] - NODES_2A[k] } else { 0.0 }))
+        .collect();
+    let mut trapezoid = 0.0;
+    for k in 0..NODES_2A.len() {
+        for l in 0..NODES_2A.len() {
+            trapezoid += w[k] * w[l] * g[k] * g[l] * (-a * (NODES_2A[k] - NODES_2A[l]).abs()).exp();
+        }
+    }
+    eprintln!("exact {coarse:.2}, trapezoid over the nodes {trapezoid:.2} ({:+.1} %)", 100.0 * (trapezoid / coarse - 1.0));
+    assert!(trapezoid / coarse > 1.1, "the plain trapezoid should overestimate here");
+}
+
+/// The direct quadrature's own error: on a piece paired with itself the integrand has its kink
+/// at s1 = s2 inside, where Gauss is only second order (pieces of 1.2-2.6 m against the decay
+/// length 5.4 m: 3e-4 measured).
+const DIRECT_QUADRATURE: f64 = 1e-3;
+
+/// 8-point Gauss-Legendre nodes and weights on [-1, 1] (Abramowitz & Stegun, Table 25.4).
+fn gauss8() -> ([f64; 8], [f64; 8]) {
+    let x = [0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363];
+    let w = [0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763];
+    ([-x[3], -x[2], -x[1], -x[0], x[0], x[1], x[2], x[3]], [w[3], w[2], w[1], w[0], w[0], w[1], w[2], w[3]])
+}
+
+/// Bad input: each field named with its reason.
+#[test]
+fn bad_buffeting_input_names_the_field() {
+    let mut cases: Vec<(Value, &str, &str)> = Vec::new();
+    let base = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    let with = |path: &str, v: Value| {
+        let mut m = base.clone();
+        let mut here = &mut m["buffeting"];
+        let parts: Vec<&str> = path.split('.').collect();
+        for p in &parts[..parts.len() - 1] {
+            here = &mut here[*p];
+        }
+        here[*parts.last().unwrap()] = v;
+        m
+    };
+    cases.push((with("turbulence.intensity.u", json!(-0.1)), "buffeting.turbulence.intensity.u", "at least 0"));
+    cases.push((with("turbulence.length_scale.w", json!(-20.0)), "buffeting.turbulence.length_scale.w", "greater than 0"));
+    cases.push((with("turbulence.spectrum", json!("davenport")), "buffeting.turbulence.spectrum", "must be one of von_karman, kaimal"));
+    cases.push((with("positions", json!([2000.0])), "buffeting.positions[0]", "outside the span"));
+    cases.push((with("frequency_hz.to", json!(0.2)), "buffeting.frequency_hz.to", "misses the modes"));
+    cases.push((with("frequency_hz.count", json!(50000)), "buffeting.frequency_hz.count", "at most 20000"));
+    cases.push((with("wind_speeds", json!([15.0, 200.0])), "buffeting.wind_speeds[1]", "above wind_speed.to"));
+    cases.push((with("spectra_wind_speed", json!(50.0)), "buffeting.spectra_wind_speed", "must be one of buffeting.wind_speeds"));
+    for (model, field, words) in cases {
+        let err = parse(&model).err().unwrap_or_else(|| panic!("{field}: accepted"));
+        let text = err.to_string();
+        assert!(text.lines().any(|l| l.starts_with(field) && l.contains(words)), "{field}: {text}");
+    }
+}
