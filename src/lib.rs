@@ -10,7 +10,7 @@
 //!
 //! | group | what | depends on |
 //! | --- | --- | --- |
-//! | [`analysis`] | a whole run (modes, sweep, estimates), parameter studies, the working panel | model, flutter, aero, structure, linalg, fields |
+//! | [`analysis`] | a whole run (modes, sweep, estimates, buffeting), parameter studies, the working panel | model, buffeting, flutter, aero, structure, linalg, fields |
 //! | [`output`] | plots of the results on any plotters backend | aero, linalg |
 //! | [`model`] | the JSON model: types, validation, the ready-made examples | aero, buffeting, structure, linalg, fields |
 //! | [`buffeting`] | the response to turbulent wind: spectra, coherence, load, transfer function with the self-excited forces, peaks | aero, flutter, fields |
