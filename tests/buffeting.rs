@@ -1,12 +1,14 @@
 //! Buffeting (issue 23) against independent values: closed forms, the spectra's integrals, the
 //! coherence integral against a finer mesh and direct quadrature, full coherence against the
 //! section, scaling, mirroring, bad input, and the IABSE Task Group 3.1 buffeting steps 11a
-//! (flat-plate section) and 11c (three-degree-of-freedom Great Belt section).
+//! (flat-plate section), 11c (three-degree-of-freedom Great Belt section) and 2a (the suspension
+//! bridge from its modes).
 //!
 //! Benchmark values: Diana et al., "IABSE Task Group 3.1 benchmark results", Struct. Eng. Int.
 //! 30(3) (2020), as transcribed in the public wawi package's tests (github.com/knutankv/wawi,
 //! commit 395f0fd8e2196194a5fa56490890e93446e9a65d, tests/test_IABSE_step11a.py and
-//! tests/test_IABSE_step11c.py, `test_RMS_response` and `test_response_spectra`); only the
+//! tests/test_IABSE_step11c.py, tests/test_IABSE_step2a.py, `test_RMS_response` and
+//! `test_response_spectra`); only the
 //! numbers and the model data are taken, no code. Their torsion is given as `alpha B/2` [m].
 
 use serde_json::{json, Value};
@@ -51,7 +53,7 @@ fn iabse_11a(speeds: &[f64]) -> Value {
 const STEP_11A_VERTICAL: f64 = 0.10;
 /// See [`STEP_11A_VERTICAL`].
 const STEP_11A_TORSION: f64 = 0.20;
-/// 11c and 2a: 15 % on every RMS (the participants' 5-15 %, torsion 10-20 %).
+/// 11c and 2a: 15 % on every RMS (the participants' 5-15 %, torsion 10-20 %); 2a at quarter span: [`STEP_2A_QUARTER_TORSION`].
 const STEP_11C: f64 = 0.15;
 
 /// The spectra at 0.234 and 0.278 Hz lie on the flank and top of the in-wind torsion peak, which
@@ -367,5 +369,40 @@ fn bad_buffeting_input_names_the_field() {
         let err = parse(&model).err().unwrap_or_else(|| panic!("{field}: accepted"));
         let text = err.to_string();
         assert!(text.lines().any(|l| l.starts_with(field) && l.contains(words)), "{field}: {text}");
+    }
+}
+
+/// 2a: 20 % on the quarter-span torsion (the participants' spread there, wawi's test).
+const STEP_2A_QUARTER_TORSION: f64 = 0.20;
+/// 2a's flutter speed, 69.8 m/s (the benchmark, wawi's test_flutter), within 1 %.
+const STEP_2A_FLUTTER: f64 = 0.01;
+
+/// IABSE step 2a: the suspension bridge from its 12 modes at 71 deck nodes, measured BB3
+/// derivatives, full turbulence with Davenport coherence along the span (C_u 10, C_w 6.5),
+/// tests/reference/iabse_2a.json (its description says where each number comes from). The
+/// benchmark's RMS at mid-span (node 36, y = 0) and quarter span (node 26, y = -400 m), wawi's
+/// tests/test_IABSE_step2a.py `test_RMS_response`; and its flutter speed.
+#[test]
+fn iabse_step_2a_suspension_bridge_from_its_modes() {
+    let model: Value = serde_json::from_str(include_str!("reference/iabse_2a.json")).unwrap();
+    let r = run_json(&model);
+    within("2a flutter speed", r["flutter"]["critical_wind_speed"].as_f64().unwrap(), 69.8, STEP_2A_FLUTTER);
+    let speeds = [15.0, 30.0, 45.0, 60.0];
+    // [lateral, vertical, torsion B/2] at mid-span, then at quarter span.
+    let expected = [
+        [[0.019, 0.058, 0.009], [0.128, 0.238, 0.051], [0.316, 0.508, 0.150], [0.557, 0.879, 0.417]],
+        [[0.015, 0.078, 0.006], [0.091, 0.296, 0.035], [0.225, 0.563, 0.103], [0.413, 0.880, 0.273]],
+    ];
+    for (p, name) in ["mid-span", "quarter span"].iter().enumerate() {
+        let point = &r["buffeting"]["points"][p];
+        assert_eq!(point["position"].as_f64().unwrap(), [0.0, -400.0][p]);
+        let (l, v, t) = (series(&point["rms"]["lateral"]), series(&point["rms"]["vertical"]), series(&point["rms"]["torsion"]));
+        for i in 0..4 {
+            let u = speeds[i];
+            within(&format!("2a {name} lateral at {u} m/s"), l[i], expected[p][i][0], STEP_11C);
+            within(&format!("2a {name} vertical at {u} m/s"), v[i], expected[p][i][1], STEP_11C);
+            let tt = if p == 1 { STEP_2A_QUARTER_TORSION } else { STEP_11C };
+            within(&format!("2a {name} torsion at {u} m/s"), t[i] * HALF_WIDTH, expected[p][i][2], tt);
+        }
     }
 }
