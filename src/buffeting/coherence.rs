@@ -25,7 +25,7 @@
 //! J_s = int int x1 x2 e^(-beta |x1 - x2|) = 2/(3 beta) - 1/beta^2 + 2 (1 - e^-beta (1 + beta)) / beta^4,   J_c = T/2 - J_s
 //! ```
 //!
-//! (derived by direct integration; below `beta = 1` each from its power series
+//! (derived by direct integration; below `beta = 0.1` each from its power series
 //! `sum_n (-beta)^n / n! c_n`, `c_n = 2/((n+1)(n+2))` for `T`, `2/((n+1)(n+2)(n+4))` for `J_s`,
 //! `1/(n+2)` for `r_far / l` and `1/(n+1)` for `(r_near + r_far) / l`, which avoids the
 //! cancellation of the closed forms). At `a = 0` (full coherence) `W = w w^T` with `w` the
@@ -33,10 +33,11 @@
 //! node spacing exceeds the coherence length `U / (C f)` (`tests/buffeting_closed_forms.rs`:
 //! 24-52 m spacing at 15 m/s, 0.28 Hz, C = 10 against one 20 times finer).
 
-/// Below this `beta = a l` the element integrals are summed from their power series.
-const SERIES_BELOW: f64 = 1.0;
-/// Terms of the power series: `beta^n / n!` at `beta = 1`, `n = 22` is 9e-22.
-const SERIES_TERMS: usize = 22;
+/// Below this `beta = a l` the element integrals are summed from their power series; above it
+/// the closed forms lose at most `eps / beta^4 ~ 1e-12` of `J_s ~ 1/4` to cancellation.
+const SERIES_BELOW: f64 = 0.1;
+/// Terms of the power series: `beta^n / n!` at `beta = 0.1`, `n = 12` is 2e-21.
+const SERIES_TERMS: usize = 12;
 
 /// `sum_n (-beta)^n / n! c(n)` for `n < SERIES_TERMS`.
 fn series(beta: f64, c: impl Fn(f64) -> f64) -> f64 {
@@ -80,37 +81,44 @@ impl Kernel {
         Kernel { elements: positions.windows(2).map(|p| element(p[1] - p[0], a)).collect() }
     }
 
-    /// `W g` for nodal values `g` (one per node).
-    pub fn apply(&self, g: &[f64], out: &mut [f64]) {
+    /// `W G` for `n` shapes at once, stored node by node (`g[node * n + j]` is shape `j` at
+    /// `node`), into `out` of the same layout: the shapes' sweeps run side by side, so the
+    /// decayed sums of different shapes do not wait on one another.
+    pub fn apply_block(&self, g: &[f64], n: usize, out: &mut [f64], carry: &mut Vec<f64>) {
         out.iter_mut().for_each(|x| *x = 0.0);
-        let n = self.elements.len();
-        // To the right: carry(e) = sum over elements left of e of their far-end integral, decayed.
-        let mut carry = 0.0;
+        carry.clear();
+        carry.resize(n, 0.0);
         for (e, &[decay, near, far, js, jc]) in self.elements.iter().enumerate() {
-            let (g0, g1) = (g[e], g[e + 1]);
-            // Incoming from the left lands on this element's shapes by distance from its left end.
-            out[e] += near * carry;
-            out[e + 1] += far * carry;
-            // Own block.
-            out[e] += js * g0 + jc * g1;
-            out[e + 1] += jc * g0 + js * g1;
-            // Outgoing to the right: int g(s1) e^(-a (x_e+1 - s1)) over this element.
-            carry = decay * carry + far * g0 + near * g1;
+            let (g0, rest) = g[e * n..].split_at(n);
+            let g1 = &rest[..n];
+            let (o0, rest) = out[e * n..].split_at_mut(n);
+            let o1 = &mut rest[..n];
+            let (c, a, b, x, y) = (&mut carry[..n], &g0[..n], &g1[..n], &mut o0[..n], &mut o1[..n]);
+            for j in 0..n {
+                x[j] += near * c[j] + js * a[j] + jc * b[j];
+                y[j] += far * c[j] + jc * a[j] + js * b[j];
+                c[j] = decay * c[j] + far * a[j] + near * b[j];
+            }
         }
-        let mut carry = 0.0;
-        for e in (0..n).rev() {
-            let [decay, near, far, _, _] = self.elements[e];
-            let (g0, g1) = (g[e], g[e + 1]);
-            out[e] += far * carry;
-            out[e + 1] += near * carry;
-            carry = decay * carry + near * g0 + far * g1;
+        carry.iter_mut().for_each(|x| *x = 0.0);
+        for (e, &[decay, near, far, _, _]) in self.elements.iter().enumerate().rev() {
+            let (g0, rest) = g[e * n..].split_at(n);
+            let g1 = &rest[..n];
+            let (o0, rest) = out[e * n..].split_at_mut(n);
+            let o1 = &mut rest[..n];
+            let (c, a, b, x, y) = (&mut carry[..n], &g0[..n], &g1[..n], &mut o0[..n], &mut o1[..n]);
+            for j in 0..n {
+                x[j] += far * c[j];
+                y[j] += near * c[j];
+                c[j] = decay * c[j] + near * a[j] + far * b[j];
+            }
         }
     }
 
     /// `g^T W h` for nodal values `g`, `h`.
     pub fn quadratic(&self, g: &[f64], h: &[f64]) -> f64 {
         let mut wh = vec![0.0; h.len()];
-        self.apply(h, &mut wh);
+        self.apply_block(h, 1, &mut wh, &mut Vec::new());
         g.iter().zip(&wh).map(|(a, b)| a * b).sum()
     }
 }
@@ -119,15 +127,15 @@ impl Kernel {
 mod tests {
     use super::*;
 
-    /// The series and the closed forms meet at `beta = 1` (both sides evaluated there).
+    /// The series and the closed forms meet at `beta = 0.1` (both sides evaluated there).
     #[test]
     fn series_meets_closed_form() {
-        let b: f64 = 1.0;
+        let b: f64 = SERIES_BELOW;
         let e = (-b).exp();
         let far = (1.0 - e * (1.0 + b)) / (b * b);
         let js = 2.0 / (3.0 * b) - 1.0 / (b * b) + 2.0 * far / (b * b);
-        assert!((series(b, |n| 1.0 / (n + 2.0)) - far).abs() < 1e-14);
-        assert!((series(b, |n| 2.0 / ((n + 1.0) * (n + 2.0) * (n + 4.0))) - js).abs() < 1e-14);
-        assert!((series(b, |n| 2.0 / ((n + 1.0) * (n + 2.0))) - 2.0 * (b - 1.0 + e) / (b * b)).abs() < 1e-14);
+        assert!((series(b, |n| 1.0 / (n + 2.0)) - far).abs() < 1e-12);
+        assert!((series(b, |n| 2.0 / ((n + 1.0) * (n + 2.0) * (n + 4.0))) - js).abs() < 1e-11);
+        assert!((series(b, |n| 2.0 / ((n + 1.0) * (n + 2.0))) - 2.0 * (b - 1.0 + e) / (b * b)).abs() < 1e-13);
     }
 }

@@ -158,8 +158,18 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
     let mut notes = Vec::new();
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
     let mut spectra: Option<Spectra> = None;
-    let mut wg = DMatrix::zeros(0, 0);
-    let mut column = Vec::new();
+    let nodes = load_shapes[0].nrows();
+    // The load shapes node by node (`[node * n + j]`), for the kernel's block sweeps.
+    let by_node: [Vec<f64>; 2] = std::array::from_fn(|c| (0..nodes * n).map(|i| load_shapes[c][(i / n, i % n)]).collect());
+    let mut wg = vec![0.0; nodes * n];
+    let mut carry = Vec::with_capacity(n);
+    let mut upper = vec![0.0; n * n];
+    let mut z = DVector::<Complex<f64>>::zeros(n);
+    let mut part = DMatrix::<f64>::zeros(n, n);
+    let mut sq = DMatrix::<f64>::zeros(n, n);
+    // The response shapes as complex vectors, once.
+    let shapes: Vec<[DVector<Complex<f64>>; 3]> =
+        g.points.iter().map(|(_, s)| std::array::from_fn(|d| s[d].map(|x| Complex::new(x, 0.0)))).collect();
     for &u in speeds {
         if !below(u) {
             let uf = g.flutter_speed.unwrap_or(u);
@@ -173,41 +183,57 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         let q = 0.5 * g.air_density * u * g.width;
         for (k, &f) in freqs.iter().enumerate() {
             let chi = admittance(input.admittance.decay(), f * g.width / u);
-            let mut sq = DMatrix::<f64>::zeros(n, n);
+            sq.fill(0.0);
             for (c, &(comp, intensity, length, decay)) in components.iter().enumerate() {
                 if intensity == 0.0 {
                     continue;
                 }
                 let s = spectrum(t.spectrum, comp, intensity * u, length, u, f);
                 let gc = &load_shapes[c];
-                let part = match &g.span {
-                    Span::Unit => gc.transpose() * gc,
+                match &g.span {
+                    Span::Unit => part.gemm_tr(1.0, gc, gc, 0.0),
                     Span::Nodes { positions, .. } => {
-                        let kernel = Kernel::new(positions, decay.unwrap_or(0.0) * f / u);
-                        wg.resize_mut(gc.nrows(), n, 0.0);
-                        column.resize(gc.nrows(), 0.0);
-                        for j in 0..n {
-                            kernel.apply(gc.column(j).as_slice(), &mut column);
-                            wg.column_mut(j).copy_from_slice(&column);
+                        Kernel::new(positions, decay.unwrap_or(0.0) * f / u).apply_block(&by_node[c], n, &mut wg, &mut carry);
+                        // part = G^T (W G), symmetric: the upper triangle, mirrored.
+                        // part = G^T (W G), a sum of outer products node by node.
+                        let g = &by_node[c];
+                        upper.iter_mut().for_each(|x| *x = 0.0);
+                        for (gk, wk) in g.chunks_exact(n).zip(wg.chunks_exact(n)) {
+                            for (row, &gi) in upper.chunks_exact_mut(n).zip(gk) {
+                                for (x, &w) in row.iter_mut().zip(wk) {
+                                    *x += gi * w;
+                                }
+                            }
                         }
-                        gc.transpose() * &wg
+                        // upper[i n + j] = (G^T W G)_ij; column-major `part` takes its transpose, the same (W symmetric).
+                        part.as_mut_slice().copy_from_slice(&upper);
                     }
-                };
-                sq += part * s;
+                }
+                sq += &part * s;
             }
             sq *= (q * chi) * (q * chi);
             let omega = 2.0 * std::f64::consts::PI * f;
             let m = g.system.matrices(u, g.width * omega / u)?;
-            let a = DMatrix::from_fn(n, n, |i, j| Complex::new(m.stiffness[(i, j)] - omega * omega * m.mass[(i, j)], omega * m.damping[(i, j)]));
-            let h = a.try_inverse().ok_or_else(|| {
-                crate::Error::numerical("buffeting", format!("the impedance matrix is singular at U = {u} m/s, f = {f} Hz"))
-            })?;
-            let se = &h * sq.map(|x| Complex::new(x, 0.0)) * h.adjoint();
+            // S_d = phi^T H S_Q H^H phi = z^T S_Q conj(z), z = H^T phi: one LU of A^T = (H^T)^-1.
+            let at = DMatrix::from_fn(n, n, |i, j| Complex::new(m.stiffness[(j, i)] - omega * omega * m.mass[(j, i)], omega * m.damping[(j, i)]));
+            let lu = at.lu();
             let w = if k == 0 || k + 1 == freqs.len() { 0.5 * df } else { df };
-            for (p, (_, shape)) in g.points.iter().enumerate() {
+            for (p, shape) in shapes.iter().enumerate() {
                 for d in 0..3 {
-                    let phi = shape[d].map(|x| Complex::new(x, 0.0));
-                    let s = (phi.transpose() * &se * &phi)[(0, 0)].re;
+                    z.copy_from(&shape[d]);
+                    if !lu.solve_mut(&mut z) {
+                        return Err(crate::Error::numerical("buffeting", format!("the impedance matrix is singular at U = {u} m/s, f = {f} Hz")));
+                    }
+                    // z^T S conj(z) = re^T S re + im^T S im for a real symmetric S.
+                    let mut s = 0.0;
+                    for (j, col) in sq.column_iter().enumerate() {
+                        let (mut a, mut b) = (0.0, 0.0);
+                        for (i, &x) in col.iter().enumerate() {
+                            a += x * z[i].re;
+                            b += x * z[i].im;
+                        }
+                        s += a * z[j].re + b * z[j].im;
+                    }
                     if !s.is_finite() {
                         return Err(crate::Error::numerical("buffeting", format!("a non-finite response spectrum at U = {u} m/s, f = {f} Hz")));
                     }
