@@ -78,7 +78,24 @@ impl Kernel {
     /// The kernel `exp(-a |s1 - s2|)` [`a` in 1/m, `a >= 0`] on nodes at `positions` [m]
     /// (increasing).
     pub fn new(positions: &[f64], a: f64) -> Kernel {
-        Kernel { elements: positions.windows(2).map(|p| element(p[1] - p[0], a)).collect() }
+        // Element lengths repeat (a deck sampled evenly has one, the IABSE 2a bridge 7 to 9 (rounding) for its
+        // 70 elements): each distinct length's integrals are evaluated once.
+        let mut seen: Vec<(f64, [f64; 5])> = Vec::new();
+        let elements = positions
+            .windows(2)
+            .map(|p| {
+                let l = p[1] - p[0];
+                match seen.iter().find(|(x, _)| *x == l) {
+                    Some((_, e)) => *e,
+                    None => {
+                        let e = element(l, a);
+                        seen.push((l, e));
+                        e
+                    }
+                }
+            })
+            .collect();
+        Kernel { elements }
     }
 
     /// `W G` for `n` shapes at once, stored node by node (`g[node * n + j]` is shape `j` at

@@ -127,6 +127,28 @@ pub struct PresetRow {
     pub notes: Vec<String>,
 }
 
+/// One buffeting case of the IABSE 2a suspension bridge (tests/reference/iabse_2a.json), timed.
+#[derive(Clone, Debug, Serialize)]
+pub struct BuffetingRow {
+    /// Modes used (the first of the model's 12).
+    pub modes: usize,
+    /// Wind speeds.
+    pub wind_speeds: usize,
+    /// Frequencies.
+    pub frequencies: usize,
+    /// Response positions.
+    pub positions: usize,
+    /// The buffeting part [ms]: the run with the block less the run without it (medians).
+    pub buffeting_ms: f64,
+    /// The run without the block (modes and the flutter sweep) [ms].
+    pub flutter_ms: f64,
+    /// Runs behind each median.
+    pub repeats: usize,
+}
+
+/// Native budget of the issue-23 case (12 modes, 4 speeds, 3000 frequencies, 2 positions) [ms].
+pub const BUFFETING_BUDGET_MS: f64 = 200.0;
+
 /// The whole measurement.
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
@@ -134,6 +156,9 @@ pub struct Report {
     pub rows: Vec<Row>,
     /// One row per preset timed.
     pub presets: Vec<PresetRow>,
+    /// The buffeting of the IABSE 2a bridge, the issue's case first, then each of modes,
+    /// positions and frequencies doubled or halved.
+    pub buffeting: Vec<BuffetingRow>,
     /// Ratios within one mesh and growth exponents between meshes.
     pub summary: Value,
 }
@@ -332,7 +357,38 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(&str)) -> Result<Report> 
     for name in &names {
         presets.push(preset_row(name, options.repeats.max(1), &options.limits, progress)?);
     }
-    Ok(Report { rows, presets, summary })
+    let buffeting = buffeting_rows(options.repeats.max(1), &options.limits, progress)?;
+    Ok(Report { rows, presets, summary, buffeting })
+}
+
+/// The IABSE 2a bridge's buffeting: the issue's case (12 modes, 4 wind speeds, 3000 frequencies,
+/// 2 positions), then with 6 modes, 8 positions, 1500 and 6000 frequencies, each timed as the
+/// run with the `buffeting` block less the run without it (medians of `repeats`, at least 3).
+pub fn buffeting_rows(repeats: usize, limits: &Limits, progress: &mut dyn FnMut(&str)) -> Result<Vec<BuffetingRow>> {
+    let base: Value = serde_json::from_str(include_str!("../../../tests/reference/iabse_2a.json"))
+        .map_err(|e| Error::numerical("bench", format!("tests/reference/iabse_2a.json: {e}")))?;
+    let repeats = repeats.max(3);
+    let mut rows = Vec::new();
+    for (modes, positions, frequencies) in [(12, 2, 3000), (6, 2, 3000), (12, 8, 3000), (12, 2, 1500), (12, 2, 6000)] {
+        let mut v = base.clone();
+        v["analysis"] = json!({ "modes": (1..=modes).collect::<Vec<usize>>() });
+        v["buffeting"]["frequency_hz"]["count"] = json!(frequencies);
+        v["buffeting"]["positions"] = json!((0..positions).map(|k| -1200.0 + 2400.0 * k as f64 / (positions - 1) as f64).collect::<Vec<f64>>());
+        let with = parse(&v, limits)?;
+        if let Some(o) = v.as_object_mut() {
+            o.remove("buffeting");
+        }
+        let without = parse(&v, limits)?;
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for _ in 0..repeats {
+            a.push(timed(|| analysis::run(&with, &mut |_| true))?.0);
+            b.push(timed(|| analysis::run(&without, &mut |_| true))?.0);
+        }
+        let (ta, tb) = (median(a), median(b));
+        progress(&format!("buffeting {modes} modes, {positions} positions, {frequencies} frequencies: {:.1} ms", ta - tb));
+        rows.push(BuffetingRow { modes, wind_speeds: 4, frequencies, positions, buffeting_ms: ta - tb, flutter_ms: tb, repeats });
+    }
+    Ok(rows)
 }
 
 /// A preset's full-mode sweep is timed up to this many unknowns (8x80 of the plate, seconds
@@ -514,6 +570,20 @@ pub fn table(report: &Report) -> String {
         for note in &r.notes {
             out.push_str(&format!("{}: {note}\n", r.preset));
         }
+    }
+    if !report.buffeting.is_empty() {
+        out.push_str(&format!("{:<36} {:>6} {:>8} {:>10} {:>14} {:>12}\n", "buffeting, IABSE 2a bridge", "modes", "points", "freqs", "buffeting ms", "flutter ms"));
+    }
+    for (i, r) in report.buffeting.iter().enumerate() {
+        out.push_str(&format!(
+            "{:<36} {:>6} {:>8} {:>10} {:>14.1} {:>12.1}\n",
+            if i == 0 { format!("4 speeds (budget {BUFFETING_BUDGET_MS} ms)") } else { String::new() },
+            r.modes,
+            r.positions,
+            r.frequencies,
+            r.buffeting_ms,
+            r.flutter_ms
+        ));
     }
     let runs: Vec<String> = report.rows.iter().map(|r| format!("{} {}", r.mesh, r.repeats)).collect();
     out.push_str(&format!(
