@@ -406,3 +406,29 @@ fn iabse_step_2a_suspension_bridge_from_its_modes() {
         }
     }
 }
+
+/// The deck's own run against another method: the seed plate's buffeting on its deck (modes
+/// sampled at 8 points per spline section, the load integrated exactly between them) and on its
+/// modes exported as a modal model (`export_modal`, 41 nodes, shapes linear between them,
+/// trapezoidal self-excited integrals), the same wind block. They differ by the shapes'
+/// interpolation between 41 nodes and the trapezoid of the self-excited integrals (whose flutter
+/// speeds agree to 5e-8, tests/modal_model.rs): [`DECK_AGAINST_MODAL`].
+#[test]
+fn deck_buffeting_matches_its_exported_modal_model() {
+    let deck = stripflutter::model::examples::example("seed-plate").unwrap();
+    let (m, _) = parse(&deck).unwrap();
+    let mut modal = stripflutter::analysis::export_modal(&m, None).unwrap();
+    modal["buffeting"] = deck["buffeting"].clone();
+    let (a, b) = (run_json(&deck), run_json(&modal));
+    for d in ["vertical", "torsion"] {
+        let (x, y) = (series(&a["buffeting"]["points"][0]["rms"][d]), series(&b["buffeting"]["points"][0]["rms"][d]));
+        for (u, v) in x.iter().zip(&y) {
+            eprintln!("{d}: deck {u:.6e}, modal {v:.6e} ({:+.2e})", v / u - 1.0);
+            assert!((v / u - 1.0).abs() < DECK_AGAINST_MODAL, "{d}: deck {u}, modal {v}");
+        }
+    }
+}
+
+/// A half sine linear between nodes `h = L/40` apart differs from itself by `(pi h / L)^2 / 12
+/// = 5e-4` in its integrals (measured: 3.9e-4 on every RMS): 1e-3.
+const DECK_AGAINST_MODAL: f64 = 1e-3;

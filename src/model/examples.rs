@@ -46,8 +46,25 @@ fn seed_plate(method: &str) -> Value {
         "derivatives": { "theodorsen": "jones" },
         "aero_load": "consistent",
         "analysis": { "method": method, "modes": [1, 4] },
-        "wind_speed": { "from": 1.0, "to": 150.0, "step": 1.0 }
+        "wind_speed": { "from": 1.0, "to": 150.0, "step": 1.0 },
+        "buffeting": teaching_buffeting([20.0, 40.0, 60.0, 80.0], 1.0 / 40.0, Some((10.0, 6.5)), (0.0005, 0.5, 4000))
     })
+}
+
+/// A classroom's buffeting block: the thin flat plate's static coefficients (notes Sec. 5:
+/// `C_L' = 2 pi`, `C_M' = pi/2` about mid-width, nose-up, the high-reduced-velocity limits of
+/// Theodorsen's `K^2 H3`, `K^2 A3`; no drag), the IABSE benchmark's wind field (von Karman, I_u
+/// 0.10, I_w 0.05, L_u 200 m, L_w 20 m, the exponential admittance with c = 7), the coherence
+/// decays `coherence` along the span (none for a section) and the frequency grid
+/// `(from, to, count)`.
+fn teaching_buffeting(speeds: [f64; 4], depth_ratio: f64, coherence: Option<(f64, f64)>, (from, to, count): (f64, f64, usize)) -> Value {
+    let mut b = great_belt_buffeting([depth_ratio, FLAT_PLATE_STATIC[1], 0.0, 0.0, FLAT_PLATE_STATIC[4], 0.0, FLAT_PLATE_STATIC[6]], coherence);
+    b["wind_speeds"] = json!(speeds);
+    b["frequency_hz"] = json!({ "from": from, "to": to, "count": count });
+    if let Some(o) = b.as_object_mut() {
+        o.remove("spectra_wind_speed");
+    }
+    b
 }
 
 /// Great Belt East Bridge (Storebaelt, 535 + 1624 + 535 m suspension bridge, deck width 31 m) as a
@@ -349,7 +366,8 @@ fn hodges_pierce_section(heave_hz: f64, description: &str) -> Value {
                      "elastic_axis": -0.2, "mass_offset": 0.1 },
         "air_density": rho,
         "derivatives": { "theodorsen": "exact" },
-        "wind_speed": { "from": 0.5, "to": 25.0, "step": 0.25 }
+        "wind_speed": { "from": 0.5, "to": 25.0, "step": 0.25 },
+        "buffeting": teaching_buffeting([2.0, 4.0, 6.0, 8.0], 0.05, None, (0.005, 2.0, 4000))
     })
 }
 
