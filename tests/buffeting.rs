@@ -432,3 +432,20 @@ fn deck_buffeting_matches_its_exported_modal_model() {
 /// A half sine linear between nodes `h = L/40` apart differs from itself by `(pi h / L)^2 / 12
 /// = 5e-4` in its integrals (measured: 3.9e-4 on every RMS): 1e-3.
 const DECK_AGAINST_MODAL: f64 = 1e-3;
+
+/// The sign check of the static coefficients against the derivatives (K^2 A3 -> C_M',
+/// K^2 H3 -> C_L' at high reduced velocity): the Great Belt preset's measured table and its
+/// benchmark coefficients agree (K^2 A3 = 1.25 against 1.17), so no warning; the moment slope
+/// given in the opposite convention (-1.17, as published sets often carry it) is warned about,
+/// naming the field; the thin plate's values against Theodorsen's limits agree.
+#[test]
+fn static_coefficients_in_another_sign_convention_are_warned_about() {
+    let mut model = stripflutter::model::examples::example("great-belt-section").unwrap();
+    model["buffeting"]["frequency_hz"]["count"] = json!(2000);
+    let warned = |r: &Value| r["warnings"].to_string().contains("buffeting.static_coefficients.moment_slope");
+    assert!(!warned(&run_json(&model)));
+    model["buffeting"]["static_coefficients"]["moment_slope"] = json!(-1.17);
+    assert!(warned(&run_json(&model)));
+    let plate = run_json(&stripflutter::model::examples::example("hodges-pierce").unwrap());
+    assert!(!plate["warnings"].to_string().contains("static_coefficients"), "{}", plate["warnings"]);
+}

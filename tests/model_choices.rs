@@ -1,12 +1,14 @@
 //! Every text field with a fixed set of values (support and restraint names, load
 //! discretisation, method, damping, Theodorsen kind, table convention, interpolation and
-//! extrapolation, bearing translations, stay layouts and sides, knots at changes) takes its names
+//! extrapolation, bearing translations, stay layouts and sides, knots at changes, buffeting
+//! spectrum and admittance) takes its names
 //! from one list next to its enum (`fields::Choice::ALL`). These tests hold that list to the two
 //! other places a name must agree with: the typed model (serde) reads each listed name as its own
 //! variant, and docs/model-format.md documents each one.
 
 use serde::de::DeserializeOwned;
 use stripflutter::aero::{Extrapolation, Interpolation, TableConvention};
+use stripflutter::buffeting::{AdmittanceKind, Spectrum};
 use stripflutter::fields::Choice;
 use stripflutter::model::modal::{Axis, RotationSense};
 use stripflutter::model::{AeroLoad, Damping, Integration, Method, NamedSupport, Restraint, TheodorsenKind};
@@ -48,4 +50,6 @@ fn every_choice_name_is_read_by_the_typed_model_and_documented() {
     holds::<LayoutKind>(&["fan", "semi_fan", "harp"]);
     holds::<Side>(&["start", "end", "both"]);
     holds::<KnotsAtChanges>(&["single", "double", "triple"]);
+    holds::<Spectrum>(&["von_karman", "kaimal"]);
+    holds::<AdmittanceKind>(&["none", "exponential"]);
 }
