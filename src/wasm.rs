@@ -368,7 +368,9 @@ impl Chart {
 /// `kind`: `log_decrement` | `frequency` (data: the run's `flutter` object), `mode_shape` (data:
 /// one entry of `shapes`), `flutter_mode` | `flutter_phase` (data: `flutter.flutter_mode`),
 /// `study_speed` | `study_frequency` (data: a study result with `unit` and `wind_to`, see
-/// [`plot::StudyView`]). A `flutter` object may hold `baseline` (another run's `flutter`), drawn dashed.
+/// [`plot::StudyView`]), `buffeting_rms` | `buffeting_peak` | `buffeting_spectra` | `buffeting_span`
+/// (data: [`plot::BuffetingView`], the run's `buffeting` with `flutter_speed`,
+/// `mode_frequencies_hz` and `point`). A `flutter` object may hold `baseline` (another run's `flutter`), drawn dashed.
 /// `title` is used by `mode_shape`; `half_width` (B/2) scales rotations into edge displacements.
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
@@ -389,6 +391,10 @@ pub fn draw_chart(
         "study_speed" => plot::study_plot(&serde_json::from_str::<plot::StudyView>(data_json).map_err(bad)?, false),
         "study_frequency" => plot::study_plot(&serde_json::from_str::<plot::StudyView>(data_json).map_err(bad)?, true),
         "derivatives" => plot::derivatives_plot(&serde_json::from_str(data_json).map_err(bad)?),
+        "buffeting_rms" => plot::buffeting_speed_plot(&serde_json::from_str(data_json).map_err(bad)?, false, half_width),
+        "buffeting_peak" => plot::buffeting_speed_plot(&serde_json::from_str(data_json).map_err(bad)?, true, half_width),
+        "buffeting_spectra" => plot::buffeting_spectra_plot(&serde_json::from_str(data_json).map_err(bad)?, half_width),
+        "buffeting_span" => plot::buffeting_span_plot(&serde_json::from_str(data_json).map_err(bad)?, half_width),
         other => return Err(failure("input", &format!("unknown chart kind `{other}`"))),
     };
     let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)

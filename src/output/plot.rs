@@ -820,3 +820,173 @@ mod tests {
         assert!(matches!(legend_corner(&empty, (0.0, 40.0), (0.0, 10.0)), SeriesLabelPosition::UpperLeft));
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Buffeting (issue 23): RMS and peak against wind speed, response spectra, RMS along the span.
+// ---------------------------------------------------------------------------------------------
+
+/// Lateral, vertical and torsional values as the run's `buffeting` result holds them.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct MotionView {
+    /// Lateral p [m] (absent for a section without sway).
+    #[serde(default)]
+    pub lateral: Option<Vec<Option<f64>>>,
+    /// Vertical h [m].
+    pub vertical: Vec<Option<f64>>,
+    /// Torsion alpha [rad].
+    pub torsion: Vec<Option<f64>>,
+}
+
+/// One position of the buffeting result.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct BuffetingPointView {
+    /// Position y [m].
+    pub position: f64,
+    /// RMS at each wind speed.
+    pub rms: MotionView,
+    /// Expected peak at each wind speed.
+    pub peak: MotionView,
+}
+
+/// The spectra at one position.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct SpectrumPointView {
+    /// Position y [m].
+    pub position: f64,
+    /// S_p [m^2/Hz].
+    #[serde(default)]
+    pub lateral: Option<Vec<f64>>,
+    /// S_h [m^2/Hz].
+    pub vertical: Vec<f64>,
+    /// S_alpha [rad^2/Hz].
+    pub torsion: Vec<f64>,
+}
+
+/// The response spectra of the result.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct SpectraView {
+    /// Wind speed U [m/s].
+    pub wind_speed: f64,
+    /// Frequencies f [Hz].
+    pub frequency_hz: Vec<f64>,
+    /// At each position.
+    pub points: Vec<SpectrumPointView>,
+}
+
+/// What the buffeting plots draw: the run's `buffeting` result, its flutter speed, the natural
+/// modes' frequencies and which position.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct BuffetingView {
+    /// Wind speeds U [m/s].
+    pub wind_speed: Vec<f64>,
+    /// The positions.
+    pub points: Vec<BuffetingPointView>,
+    /// The spectra, if any.
+    #[serde(default)]
+    pub spectra: Option<SpectraView>,
+    /// The run's critical wind speed U_F [m/s].
+    #[serde(default)]
+    pub flutter_speed: Option<f64>,
+    /// The modes' frequencies f [Hz], marked on the spectra.
+    #[serde(default)]
+    pub mode_frequencies_hz: Vec<f64>,
+    /// Index of the position drawn.
+    #[serde(default)]
+    pub point: usize,
+}
+
+/// The three components at one position as curves, torsion as `alpha B/2` [m].
+fn motion_curves(x: &[Option<f64>], m: &MotionView, half_width: f64) -> Vec<Curve> {
+    let mut curves = Vec::new();
+    if let Some(p) = &m.lateral {
+        curves.push(Curve::from_columns("lateral", x, p, 2));
+    }
+    curves.push(Curve::from_columns("vertical", x, &m.vertical, 0));
+    let t: Vec<Option<f64>> = m.torsion.iter().map(|v| v.map(|a| a * half_width)).collect();
+    curves.push(Curve::from_columns("torsion x B/2", x, &t, 1));
+    curves
+}
+
+/// RMS (or, with `peak`, the expected peak) against wind speed at the view's position, the
+/// flutter speed marked where it lies within the speeds drawn (the curves stop below it).
+pub fn buffeting_speed_plot(v: &BuffetingView, peak: bool, half_width: f64) -> XyPlot {
+    let x: Vec<Option<f64>> = v.wind_speed.iter().map(|u| Some(*u)).collect();
+    let p = v.points.get(v.point).cloned().unwrap_or_default();
+    let mut markers = Vec::new();
+    if let Some(uf) = v.flutter_speed {
+        if v.wind_speed.iter().any(|&u| u >= uf) || v.wind_speed.last().is_some_and(|&u| uf <= 1.2 * u) {
+            markers.push(Marker { x: uf, y: 0.0, label: format!("U_F = {} m/s", tick(uf)), hollow: false });
+        }
+    }
+    XyPlot {
+        title: format!("Buffeting {} at y = {} m", if peak { "peak" } else { "RMS" }, tick(p.position)),
+        x_label: "wind speed U [m/s]".into(),
+        y_label: format!("{} [m; torsion alpha B/2]", if peak { "expected peak" } else { "RMS" }),
+        curves: motion_curves(&x, if peak { &p.peak } else { &p.rms }, half_width),
+        zero_line: true,
+        markers,
+        y_cap: None,
+    }
+}
+
+/// The response spectra at the view's position on log-log axes (drawn as log10 of both), the
+/// modes' frequencies marked along the top.
+pub fn buffeting_spectra_plot(v: &BuffetingView, half_width: f64) -> XyPlot {
+    let Some(s) = &v.spectra else { return XyPlot { title: "no spectra: every wind speed is at or above flutter".into(), ..XyPlot::default() } };
+    let p = s.points.get(v.point).cloned().unwrap_or_default();
+    let log = |x: f64| (x > 0.0 && x.is_finite()).then(|| x.log10());
+    let x: Vec<Option<f64>> = s.frequency_hz.iter().map(|f| log(*f)).collect();
+    let mut curves = Vec::new();
+    if let Some(l) = &p.lateral {
+        curves.push(Curve::from_columns("lateral [m2/Hz]", &x, &l.iter().map(|v| log(*v)).collect::<Vec<_>>(), 2));
+    }
+    curves.push(Curve::from_columns("vertical [m2/Hz]", &x, &p.vertical.iter().map(|v| log(*v)).collect::<Vec<_>>(), 0));
+    let hw2 = half_width * half_width;
+    curves.push(Curve::from_columns("torsion x (B/2)^2 [m2/Hz]", &x, &p.torsion.iter().map(|v| log(v * hw2)).collect::<Vec<_>>(), 1));
+    let top = curves.iter().flat_map(|c| c.points()).map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let (lo, hi) = (s.frequency_hz.first().copied().unwrap_or(0.0), s.frequency_hz.last().copied().unwrap_or(0.0));
+    let markers = v
+        .mode_frequencies_hz
+        .iter()
+        .filter(|f| **f >= lo && **f <= hi && top.is_finite())
+        .filter_map(|f| log(*f).map(|x| Marker { x, y: top, label: format!("{} Hz", tick(*f)), hollow: true }))
+        .collect();
+    XyPlot {
+        title: format!("Response spectra at U = {} m/s, y = {} m (log10 of both axes)", tick(s.wind_speed), tick(p.position)),
+        x_label: "log10 f [Hz]".into(),
+        y_label: "log10 S".into(),
+        curves,
+        zero_line: false,
+        markers,
+        y_cap: None,
+    }
+}
+
+/// RMS of the vertical and torsional motion along the span, one curve per wind speed below flutter.
+pub fn buffeting_span_plot(v: &BuffetingView, half_width: f64) -> XyPlot {
+    let x: Vec<Option<f64>> = v.points.iter().map(|p| Some(p.position)).collect();
+    let mut curves = Vec::new();
+    for (i, u) in v.wind_speed.iter().enumerate() {
+        let h: Vec<Option<f64>> = v.points.iter().map(|p| p.rms.vertical.get(i).copied().flatten()).collect();
+        let t: Vec<Option<f64>> = v.points.iter().map(|p| p.rms.torsion.get(i).copied().flatten().map(|a| a * half_width)).collect();
+        if h.iter().all(Option::is_none) {
+            continue;
+        }
+        let mut c = Curve::from_columns(format!("vertical, U = {} m/s", tick(*u)), &x, &h, i);
+        c.dots = true;
+        curves.push(c);
+        let mut c = Curve::from_columns(format!("torsion x B/2, U = {} m/s", tick(*u)), &x, &t, i);
+        c.dots = true;
+        c.baseline = true;
+        curves.push(c);
+    }
+    XyPlot {
+        title: "Buffeting RMS along the span".into(),
+        x_label: "position y [m]".into(),
+        y_label: "RMS [m; torsion alpha B/2 dashed]".into(),
+        curves,
+        zero_line: true,
+        markers: Vec::new(),
+        y_cap: None,
+    }
+}

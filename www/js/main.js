@@ -13,6 +13,7 @@ import { $ } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
 import { setupBridge } from './bridge/tab.js';
+import { setupBuffeting } from './buffeting/panel.js';
 
 const DEFAULT_PRESET = 'seed-plate';
 
@@ -84,6 +85,7 @@ let plots;
 let teach = null;
 let section = null;
 let bridge = null;
+let buffeting = null;
 
 engine.on('restarted', (message) => {
   // A call in flight has its own rejection shown; this covers a crash between calls.
@@ -397,6 +399,7 @@ function cancelRun() {
 // ---------------------------------------------------------------- results
 
 function clearResults() {
+  buffeting?.clear();
   state.result = null;
   state.modes = null;
   state.section = null;
@@ -465,6 +468,7 @@ function render() {
   showWarnings(r.warnings);
   renderModes(r.modes, f.branches.map((b) => b.mode));
   renderPlots();
+  buffeting?.show(r, model);
   $('export-csv').disabled = f.branches.length === 0;
   teach?.afterRender();
   bridge?.afterRender();
@@ -757,6 +761,15 @@ async function main() {
     }
   });
   $('shape-select').addEventListener('change', drawShape);
+  buffeting = setupBuffeting({
+    sf,
+    mount: $('buffeting-mount'),
+    getBlock: () => form.extras.buffeting,
+    apply: (block) => {
+      form.extras.buffeting = block;
+      runAnalysis();
+    },
+  });
   setupModal({
     sf,
     engine,
