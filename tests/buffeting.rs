@@ -128,6 +128,24 @@ fn no_rms_at_or_above_flutter() {
     assert!(notes.contains("80") && notes.contains(&format!("{uf:.2}")), "{notes}");
 }
 
+/// Above the flutter sweep's range (wind_speed.to) stability is unchecked: no RMS, a note saying
+/// so; the frequency grid chosen by the tool (from the modes) is stated in the result.
+#[test]
+fn no_rms_above_the_sweep_and_the_default_grid_is_stated() {
+    let mut model = iabse_11a(&[15.0, 45.0]);
+    model["wind_speed"]["to"] = json!(30.0);
+    model["buffeting"].as_object_mut().unwrap().remove("frequency_hz");
+    let r = run_json(&model);
+    let b = &r["buffeting"];
+    assert!(b["points"][0]["rms"]["vertical"][0].is_number() && b["points"][0]["rms"]["vertical"][1].is_null());
+    assert!(b["notes"].to_string().contains("above the flutter sweep (wind_speed.to = 30 m/s)"), "{}", b["notes"]);
+    let f: Vec<f64> = r["modes"].as_array().unwrap().iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect();
+    let (lo, hi) = (f.iter().cloned().fold(f64::INFINITY, f64::min), f.iter().cloned().fold(0.0, f64::max));
+    assert!((b["frequency_hz"]["from"].as_f64().unwrap() / (0.01 * lo) - 1.0).abs() < 1e-12);
+    assert!((b["frequency_hz"]["to"].as_f64().unwrap() / (2.0 * hi) - 1.0).abs() < 1e-12);
+    assert_eq!(b["frequency_hz"]["count"], 2000);
+}
+
 /// `int_0^inf S(f) df = sigma^2` for every spectrum, by the substitution f = e^x (Simpson on
 /// x from ln 1e-9 to ln 1e9, 20000 panels; the tails beyond hold below 1e-5 of sigma^2).
 #[test]
@@ -243,13 +261,24 @@ fn full_coherence_is_the_section() {
     }
 }
 
+/// The great-belt-modal preset (half sines over the 1624 m main span) with the IABSE wind field
+/// along the span (coherence 10, 6.5), the thin plate's static slopes, the default grid.
+fn great_belt_modal_with_wind() -> Value {
+    let mut model = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    let mut b = stripflutter::model::examples::example("great-belt-section").unwrap()["buffeting"].clone();
+    b["turbulence"]["coherence_decay"] = json!({"u": 10.0, "w": 6.5});
+    b["static_coefficients"] = json!({"depth_ratio": 4.0 / 31.0, "drag": 0.0, "lift_slope": 2.0 * std::f64::consts::PI, "moment_slope": std::f64::consts::FRAC_PI_2});
+    b.as_object_mut().unwrap().remove("frequency_hz");
+    model["buffeting"] = b;
+    model
+}
+
 /// Mirroring: on the symmetric great-belt-modal preset (half sines over the span), y and L - y
-/// respond alike; and the deck mirrored (positions measured from the other end) gives the same.
+/// respond alike.
 #[test]
 fn mirrored_positions_respond_alike() {
-    let mut model = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    let mut model = great_belt_modal_with_wind();
     model["buffeting"]["positions"] = json!([406.0, 1218.0, 203.0, 1421.0]);
-    model["buffeting"]["frequency_hz"]["count"] = json!(2000);
     let r = run_json(&model);
     let p = &r["buffeting"]["points"];
     for d in ["vertical", "torsion"] {
@@ -346,7 +375,7 @@ fn gauss8() -> ([f64; 8], [f64; 8]) {
 #[test]
 fn bad_buffeting_input_names_the_field() {
     let mut cases: Vec<(Value, &str, &str)> = Vec::new();
-    let base = stripflutter::model::examples::example("great-belt-modal").unwrap();
+    let base = great_belt_modal_with_wind();
     let with = |path: &str, v: Value| {
         let mut m = base.clone();
         let mut here = &mut m["buffeting"];
@@ -363,7 +392,7 @@ fn bad_buffeting_input_names_the_field() {
     cases.push((with("positions", json!([2000.0])), "buffeting.positions[0]", "outside the span"));
     cases.push((with("frequency_hz.to", json!(0.2)), "buffeting.frequency_hz.to", "misses the modes"));
     cases.push((with("frequency_hz.count", json!(50000)), "buffeting.frequency_hz.count", "at most 20000"));
-    cases.push((with("wind_speeds", json!([15.0, 200.0])), "buffeting.wind_speeds[1]", "above wind_speed.to"));
+    cases.push((with("wind_speeds", json!([15.0, -2.0])), "buffeting.wind_speeds[1]", "greater than 0"));
     cases.push((with("spectra_wind_speed", json!(50.0)), "buffeting.spectra_wind_speed", "must be one of buffeting.wind_speeds"));
     for (model, field, words) in cases {
         let err = parse(&model).err().unwrap_or_else(|| panic!("{field}: accepted"));

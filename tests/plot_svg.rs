@@ -316,3 +316,39 @@ fn invalid_study_points_are_not_no_flutter_markers() {
     assert_eq!(p.markers.len(), 1, "only the valid point without flutter is an open circle");
     assert_eq!(p.markers[0].x, 3.0);
 }
+
+/// The buffeting plots of a run (the 11a flat-plate section up to and past its flutter speed):
+/// RMS against wind speed with one curve per component (torsion as alpha B/2) that stops at the
+/// flutter speed, U_F marked; the spectra on log10 axes with each mode's frequency marked; all
+/// draw on SVG.
+#[test]
+fn buffeting_plots_draw_and_stop_at_flutter() {
+    let model = serde_json::json!({
+        "section": {"width": 31.0, "mass": 22740.0, "mass_moment": 2.47e6, "heave_frequency_hz": 0.1, "torsion_frequency_hz": 0.278,
+                    "heave_damping_ratio": 0.003, "torsion_damping_ratio": 0.003},
+        "air_density": 1.22, "derivatives": {"theodorsen": "exact"}, "wind_speed": {"from": 5.0, "to": 85.0, "step": 1.0},
+        "buffeting": {"wind_speeds": [15.0, 45.0, 80.0],
+            "turbulence": {"intensity": {"u": 0.0, "w": 0.05}, "length_scale": {"u": 200.0, "w": 20.0}},
+            "static_coefficients": {"depth_ratio": 0.129, "drag": 0.0, "lift_slope": 6.283, "moment_slope": 1.571},
+            "frequency_hz": {"from": 0.001, "to": 1.0, "count": 1000}}
+    });
+    let (m, _) = stripflutter::analysis::parse(&model).unwrap();
+    let r = serde_json::to_value(stripflutter::analysis::run(&m, &mut |_| true).unwrap()).unwrap();
+    let mut view = r["buffeting"].clone();
+    view["flutter_speed"] = r["flutter"]["critical_wind_speed"].clone();
+    view["mode_frequencies_hz"] = serde_json::json!([0.1, 0.278]);
+    let v: plot::BuffetingView = serde_json::from_value(view).unwrap();
+    let rms = plot::buffeting_speed_plot(&v, false, 15.5);
+    assert_eq!(rms.curves.iter().map(|c| c.label.as_str()).collect::<Vec<_>>(), ["vertical", "torsion x B/2"]);
+    // 80 m/s is past U_F (77.2 m/s): each curve is one run of the two speeds below it.
+    assert!(rms.curves.iter().all(|c| c.points_len() == 2), "{:?}", rms.curves);
+    assert_eq!(rms.markers.len(), 1);
+    assert!(rms.markers[0].label.starts_with("U_F = 77.2"), "{}", rms.markers[0].label);
+    let spectra = plot::buffeting_spectra_plot(&v, 15.5);
+    assert_eq!(spectra.markers.len(), 2);
+    assert!((spectra.markers[1].x - 0.278f64.log10()).abs() < 1e-12);
+    for p in [rms, plot::buffeting_speed_plot(&v, true, 15.5), spectra] {
+        let (svg, _, _) = svg_of(&p, (640, 400));
+        assert!(svg.contains("<polyline"), "{}", p.title);
+    }
+}

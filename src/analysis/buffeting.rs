@@ -47,6 +47,8 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 points: vec![(0.0, unit)],
                 lateral: n == 3,
                 flutter_speed,
+                sweep_to: model.wind_speed.to,
+                mode_frequencies_hz: run.modes.iter().map(|m| m.frequency_hz).collect(),
             };
             buffeting::buffeting(input, &geometry)?
         }
@@ -82,6 +84,8 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 points,
                 lateral: true,
                 flutter_speed,
+                sweep_to: model.wind_speed.to,
+                mode_frequencies_hz: used.iter().map(|&k| m.modes[k - 1].frequency_hz).collect(),
             };
             buffeting::buffeting(input, &geometry)?
         }
@@ -121,6 +125,8 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 points,
                 lateral: true,
                 flutter_speed,
+                sweep_to: model.wind_speed.to,
+                mode_frequencies_hz: frequencies,
             };
             buffeting::buffeting(input, &geometry)?
         }

@@ -127,27 +127,29 @@ impl Admittance {
     }
 }
 
-/// Linear frequency grid of the spectra f [Hz].
+/// Linear frequency grid of the spectra f [Hz]; absent ends are chosen from the modes
+/// ([`FrequencyRange::resolve`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FrequencyRange {
-    /// Lowest frequency f_0 [Hz] (above 0)
-    #[serde(default = "default_from")]
-    pub from: f64,
-    /// Highest frequency f_1 [Hz]
-    #[serde(default = "default_to")]
-    pub to: f64,
+    /// Lowest frequency f_0 [Hz] (above 0); absent: [`FROM_BELOW_LOWEST`] times the lowest mode's
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub from: Option<f64>,
+    /// Highest frequency f_1 [Hz]; absent: [`TO_ABOVE_HIGHEST`] times the highest mode's
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to: Option<f64>,
     /// Number of frequencies [-]
     #[serde(default = "default_count")]
     pub count: usize,
 }
 
-fn default_from() -> f64 {
-    fields::default_of("buffeting.frequency_hz.from")
-}
-fn default_to() -> f64 {
-    fields::default_of("buffeting.frequency_hz.to")
-}
+/// The default lowest frequency as a fraction of the lowest mode's: 1/100, where the
+/// response is quasi-static (the spectrum below it adds about 1 % of the background variance).
+pub const FROM_BELOW_LOWEST: f64 = 0.01;
+/// The default highest frequency as a multiple of the highest mode's: 2, past the resonant peak
+/// (beyond it the response falls as `f^-4` times the load spectrum's `f^-5/3`).
+pub const TO_ABOVE_HIGHEST: f64 = 2.0;
+
 fn default_count() -> usize {
     fields::default_of("buffeting.frequency_hz.count") as usize
 }
@@ -157,15 +159,23 @@ fn default_duration() -> f64 {
 
 impl Default for FrequencyRange {
     fn default() -> Self {
-        FrequencyRange { from: default_from(), to: default_to(), count: default_count() }
+        FrequencyRange { from: None, to: None, count: default_count() }
     }
 }
 
 impl FrequencyRange {
-    /// The frequencies f_k [Hz], equally spaced from `from` to `to`.
-    pub fn grid(&self) -> Vec<f64> {
+    /// `(from, to)` [Hz]: as given, else from the modes' frequencies `modes` [Hz]
+    /// ([`FROM_BELOW_LOWEST`], [`TO_ABOVE_HIGHEST`]).
+    pub fn resolve(&self, modes: &[f64]) -> (f64, f64) {
+        let (lo, hi) = modes.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
+        (self.from.unwrap_or(FROM_BELOW_LOWEST * lo), self.to.unwrap_or(TO_ABOVE_HIGHEST * hi))
+    }
+
+    /// The frequencies f_k [Hz], equally spaced from `from` to `to` (resolved against `modes`).
+    pub fn grid(&self, modes: &[f64]) -> Vec<f64> {
+        let (from, to) = self.resolve(modes);
         let n = self.count.max(2);
-        (0..n).map(|k| self.from + (self.to - self.from) * k as f64 / (n - 1) as f64).collect()
+        (0..n).map(|k| from + (to - from) * k as f64 / (n - 1) as f64).collect()
     }
 }
 
@@ -182,7 +192,7 @@ pub struct Buffeting {
     /// Aerodynamic admittance (default none: chi = 1).
     #[serde(default)]
     pub admittance: Admittance,
-    /// The frequency grid (default 0.0001 to 1 Hz, 2000 frequencies).
+    /// The frequency grid (default: from the modes, 2000 frequencies).
     #[serde(default)]
     pub frequency_hz: FrequencyRange,
     /// Positions along the span y [m] (the model's own coordinates) where the response is
@@ -253,10 +263,12 @@ impl Buffeting {
             (AdmittanceKind::None, None) => {}
         }
         let f = &self.frequency_hz;
-        e.extend(fields::check("buffeting.frequency_hz.from", f.from));
-        e.extend(fields::check("buffeting.frequency_hz.to", f.to));
-        if f.to.is_finite() && f.from.is_finite() && f.to <= f.from {
-            e.push(FieldError::new("buffeting.frequency_hz.to", num(f.to), format!("must be above frequency_hz.from ({})", num(f.from))));
+        e.extend(f.from.and_then(|x| fields::check("buffeting.frequency_hz.from", x)));
+        e.extend(f.to.and_then(|x| fields::check("buffeting.frequency_hz.to", x)));
+        if let (Some(from), Some(to)) = (f.from, f.to) {
+            if to.is_finite() && from.is_finite() && to <= from {
+                e.push(FieldError::new("buffeting.frequency_hz.to", num(to), format!("must be above frequency_hz.from ({})", num(from))));
+            }
         }
         if f.count < 2 {
             e.push(FieldError::new("buffeting.frequency_hz.count", f.count, "must be at least 2 (the trapezoid rule needs two frequencies)"));
@@ -280,28 +292,29 @@ impl Buffeting {
     }
 
     /// The checks against the modes' frequencies `modes` [Hz] (those the response is computed
-    /// on): the grid must reach above the highest and start below the lowest, else the resonant
-    /// response of a mode is missed.
+    /// on): a given `to` must reach 1.2 times the highest and a given `from` at most half the
+    /// lowest, else a mode's resonant response is missed; the step at most half the lowest.
     pub fn check_modes(&self, modes: &[f64]) -> Vec<FieldError> {
         let f = &self.frequency_hz;
         let mut e = Vec::new();
         let (lo, hi) = modes.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
-        if hi > 0.0 && f.to < 1.2 * hi {
+        if let Some(to) = f.to.filter(|to| hi > 0.0 && *to < 1.2 * hi) {
             e.push(FieldError::new(
                 "buffeting.frequency_hz.to",
-                num(f.to),
+                num(to),
                 format!("misses the modes: must reach 1.2 times the highest mode frequency ({hi:.4} Hz), so that its resonant peak is inside the grid"),
             ));
         }
-        if lo.is_finite() && f.from > 0.5 * lo {
+        if let Some(from) = f.from.filter(|from| lo.is_finite() && *from > 0.5 * lo) {
             e.push(FieldError::new(
                 "buffeting.frequency_hz.from",
-                num(f.from),
+                num(from),
                 format!("misses the modes: must be at most half the lowest mode frequency ({lo:.4} Hz)"),
             ));
         }
-        let df = (f.to - f.from) / (f.count.max(2) - 1) as f64;
-        if lo.is_finite() && df > 0.5 * lo {
+        let (from, to) = f.resolve(modes);
+        let df = (to - from) / (f.count.max(2) - 1) as f64;
+        if e.is_empty() && lo.is_finite() && df > 0.5 * lo {
             e.push(FieldError::new(
                 "buffeting.frequency_hz.count",
                 f.count,

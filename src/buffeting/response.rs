@@ -47,6 +47,10 @@ pub struct Geometry<'a> {
     pub lateral: bool,
     /// The flutter speed U_F [m/s] (its `critical_wind_speed`), if any.
     pub flutter_speed: Option<f64>,
+    /// The highest wind speed of the flutter sweep U_1 [m/s]: above it stability is unchecked.
+    pub sweep_to: f64,
+    /// The frequencies of the modes the response is computed on f [Hz] (the default grid's ends).
+    pub mode_frequencies_hz: Vec<f64>,
 }
 
 /// Lateral, vertical and torsional values at each wind speed (`null` where not computed).
@@ -148,12 +152,13 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         Span::Unit => DMatrix::from_fn(1, n, |_, j| (0..3).map(|d| g.points[0].1[d][j] * b0[(d, c)]).sum()),
         Span::Nodes { shapes, .. } => shapes[0].clone() * b0[(0, c)] + &shapes[1] * b0[(1, c)] + &shapes[2] * b0[(2, c)],
     });
-    let freqs = input.frequency_hz.grid();
-    let df = (input.frequency_hz.to - input.frequency_hz.from) / (freqs.len() - 1) as f64;
+    let freqs = input.frequency_hz.grid(&g.mode_frequencies_hz);
+    let (from, to) = input.frequency_hz.resolve(&g.mode_frequencies_hz);
+    let df = (to - from) / (freqs.len() - 1) as f64;
     let t = &input.turbulence;
     let components = [(Component::U, t.intensity.u, t.length_scale.u, t.coherence_decay.map(|c| c.u)), (Component::W, t.intensity.w, t.length_scale.w, t.coherence_decay.map(|c| c.w))];
     let speeds = &input.wind_speeds;
-    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf);
+    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && u <= g.sweep_to;
     let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
     let mut notes = Vec::new();
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
@@ -172,8 +177,13 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         g.points.iter().map(|(_, s)| std::array::from_fn(|d| s[d].map(|x| Complex::new(x, 0.0)))).collect();
     for &u in speeds {
         if !below(u) {
-            let uf = g.flutter_speed.unwrap_or(u);
-            notes.push(format!("U = {u} m/s: at or above the flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"));
+            notes.push(match g.flutter_speed.filter(|&uf| u >= uf) {
+                Some(uf) => format!("U = {u} m/s: at or above the flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"),
+                None => format!(
+                    "U = {u} m/s: above the flutter sweep (wind_speed.to = {} m/s), where stability was not checked: no RMS (raise wind_speed.to)",
+                    g.sweep_to
+                ),
+            });
             moments.iter_mut().for_each(|m| m.push(None));
             continue;
         }
@@ -297,8 +307,8 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
     Ok(BuffetingResult {
         wind_speed: speeds.clone(),
         frequency_hz: Grid {
-            from: input.frequency_hz.from,
-            to: input.frequency_hz.to,
+            from,
+            to,
             count: freqs.len(),
             rule: "linear spacing, trapezoid rule",
         },

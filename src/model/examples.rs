@@ -47,7 +47,7 @@ fn seed_plate(method: &str) -> Value {
         "aero_load": "consistent",
         "analysis": { "method": method, "modes": [1, 4] },
         "wind_speed": { "from": 1.0, "to": 150.0, "step": 1.0 },
-        "buffeting": teaching_buffeting([20.0, 40.0, 60.0, 80.0], 1.0 / 40.0, Some((10.0, 6.5)), (0.0005, 0.5, 4000))
+        "buffeting": teaching_buffeting([20.0, 40.0, 60.0, 80.0], 1.0 / 40.0, Some((10.0, 6.5)))
     })
 }
 
@@ -55,14 +55,14 @@ fn seed_plate(method: &str) -> Value {
 /// `C_L' = 2 pi`, `C_M' = pi/2` about mid-width, nose-up, the high-reduced-velocity limits of
 /// Theodorsen's `K^2 H3`, `K^2 A3`; no drag), the IABSE benchmark's wind field (von Karman, I_u
 /// 0.10, I_w 0.05, L_u 200 m, L_w 20 m, the exponential admittance with c = 7), the coherence
-/// decays `coherence` along the span (none for a section) and the frequency grid
-/// `(from, to, count)`.
-fn teaching_buffeting(speeds: [f64; 4], depth_ratio: f64, coherence: Option<(f64, f64)>, (from, to, count): (f64, f64, usize)) -> Value {
+/// decays `coherence` along the span (none for a section) and the tool's default frequency grid
+/// (from the modes: it follows a student's changes of the model).
+fn teaching_buffeting(speeds: [f64; 4], depth_ratio: f64, coherence: Option<(f64, f64)>) -> Value {
     let mut b = great_belt_buffeting([depth_ratio, FLAT_PLATE_STATIC[1], 0.0, 0.0, FLAT_PLATE_STATIC[4], 0.0, FLAT_PLATE_STATIC[6]], coherence);
     b["wind_speeds"] = json!(speeds);
-    b["frequency_hz"] = json!({ "from": from, "to": to, "count": count });
     if let Some(o) = b.as_object_mut() {
         o.remove("spectra_wind_speed");
+        o.remove("frequency_hz");
     }
     b
 }
@@ -100,8 +100,7 @@ fn great_belt_modal() -> Value {
         "air_density": 1.22,
         "damping_ratio": 0.003,
         "derivatives": { "theodorsen": "exact" },
-        "wind_speed": { "from": 5.0, "to": 120.0, "step": 1.0 },
-        "buffeting": great_belt_buffeting(FLAT_PLATE_STATIC, Some((10.0, 6.5)))
+        "wind_speed": { "from": 5.0, "to": 120.0, "step": 1.0 }
     })
 }
 
@@ -367,7 +366,7 @@ fn hodges_pierce_section(heave_hz: f64, description: &str) -> Value {
         "air_density": rho,
         "derivatives": { "theodorsen": "exact" },
         "wind_speed": { "from": 0.5, "to": 25.0, "step": 0.25 },
-        "buffeting": teaching_buffeting([2.0, 4.0, 6.0, 8.0], 0.05, None, (0.005, 2.0, 4000))
+        "buffeting": teaching_buffeting([2.0, 4.0, 6.0, 8.0], 0.05, None)
     })
 }
 

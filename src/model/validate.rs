@@ -1272,8 +1272,7 @@ impl Findings {
 
     /// Quasi-steady coefficients: each finite, the depth ratio positive.
     /// The `buffeting` block: its own rules ([`crate::buffeting::Buffeting::check`]), then
-    /// against the model: positions on the span (a section has none), wind speeds inside the
-    /// flutter sweep (where stability is checked), the frequency grid against a section's or a
+    /// against the model: positions on the span (a section has none), the frequency grid against a section's or a
     /// modal model's frequencies (a deck's modes are checked when computed), and the modal
     /// model's one width.
     fn buffeting(&mut self, model: &Model, b: &crate::buffeting::Buffeting) {
@@ -1302,16 +1301,6 @@ impl Findings {
                 }
             }
             None => {}
-        }
-        let top = model.wind_speed.to;
-        for (i, &u) in b.wind_speeds.iter().enumerate() {
-            if u.is_finite() && top.is_finite() && u > top {
-                self.error(
-                    format!("buffeting.wind_speeds[{i}]"),
-                    num(u),
-                    format!("is above wind_speed.to ({} m/s): the flutter sweep has not checked stability there", num(top)),
-                );
-            }
         }
         let modes: Option<Vec<f64>> = if let Some(s) = &model.section {
             Some([Some(s.heave_frequency_hz), Some(s.torsion_frequency_hz), s.lateral_frequency_hz].into_iter().flatten().collect())
