@@ -62,9 +62,9 @@ const NATIVE_RESULTS = {
 // 72 KB of their own code (error values that carry the offending value and its message, the
 // validator's every-problem-in-one-round pass, the 18-derivative axis shift, lost-branch seeks,
 // the estimates' assumptions and reasons): 1 366 849 B. 1.4 MB still catches a regression like
-// issue 16's (+490 KB). Issue 23's buffeting then added 103 KB (its model block and validator
-// rules, spectra, the coherence kernel, the response, four plots and their serde): 1 470 069 B
-// (586 732 B gzip). 1.5 MB leaves that growth room and still catches a regression like issue
+// issue 16's (+490 KB). Issue 23's buffeting then added 104 KB (its model block and validator
+// rules, spectra, the coherence kernel, the response, four plots and their serde): 1 471 095 B
+// (585 545 B gzip -9). 1.5 MB leaves that growth room and still catches a regression like issue
 // 16's. The gzip size is recorded, not budgeted: it follows the raw size.
 const BUDGET_BYTES = 1.5e6;
 

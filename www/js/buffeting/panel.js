@@ -70,7 +70,11 @@ export function setupBuffeting({ sf, mount, getBlock, apply }) {
   }
   const table = el('table', { className: 'buffeting-table' });
   table.dataset.testid = 'buffeting-table';
-  const results = el('div', { className: 'buffeting-results', hidden: true }, table, ...KINDS.map((k) => figures[k].fig), el('p', {}, csvButton, ' ', jsonButton));
+  // The table scrolls sideways inside its own box on a narrow screen, never the page.
+  const tableBox = el('div', {}, table);
+  tableBox.style.overflowX = 'auto';
+  tableBox.style.maxWidth = '100%';
+  const results = el('div', { className: 'buffeting-results', hidden: true }, tableBox, ...KINDS.map((k) => figures[k].fig), el('p', {}, csvButton, ' ', jsonButton));
   mount.append(form, el('p', {}, presetIabse, ' ', presetTerrain, ' ', applyButton), status, results);
 
   const list = (text) => text.split(/[\s,;]+/).filter(Boolean).map(Number);
@@ -117,6 +121,7 @@ export function setupBuffeting({ sf, mount, getBlock, apply }) {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(240, f.fig.clientWidth || 600);
     f.canvas.style.width = '100%';
+    f.canvas.style.maxWidth = '100%';
     f.canvas.style.height = `${Math.round(Math.min(340, w * 0.55))}px`;
     f.canvas.width = Math.round(w * dpr);
     f.canvas.height = Math.round(Math.min(340, w * 0.55) * dpr);
