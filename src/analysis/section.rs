@@ -136,6 +136,7 @@ pub(super) fn run_section(
         notes,
         section_properties: None,
         built_beams: Vec::new(),
+        buffeting: None,
     })
 }
 

@@ -15,6 +15,7 @@ import { setupSection } from './section/index.js';
 import { BeamDeckEditor } from './section/beam.js';
 import { setupBridge } from './bridge/tab.js';
 import { setupWorkspace } from './workspace.js';
+import { setupBuffeting } from './buffeting/panel.js';
 
 const DEFAULT_PRESET = 'seed-plate';
 
@@ -104,6 +105,7 @@ let teach = null;
 let section = null;
 let bridge = null;
 let workspace = null;
+let buffeting = null;
 
 engine.on('restarted', (message) => {
   // A call in flight has its own rejection shown; this covers a crash between calls.
@@ -544,6 +546,7 @@ function cancelRun() {
 // ---------------------------------------------------------------- results
 
 function clearResults() {
+  buffeting?.clear();
   state.result = null;
   state.modes = null;
   state.section = null;
@@ -617,6 +620,7 @@ function render() {
   renderFollowed(r, model);
   renderModes(r.modes, f.branches.map((b) => b.mode));
   renderPlots();
+  buffeting?.show(r, model);
   $('export-csv').disabled = f.branches.length === 0;
   teach?.afterRender();
   bridge?.afterRender();
@@ -932,6 +936,15 @@ async function main() {
       state.follow = null;
       state.followReset = null;
     }
+  });
+  buffeting = setupBuffeting({
+    sf,
+    mount: $('buffeting-mount'),
+    getBlock: () => form.extras.buffeting,
+    apply: (block) => {
+      form.extras.buffeting = block;
+      runAnalysis();
+    },
   });
   setupModal({
     sf,
