@@ -203,13 +203,17 @@ mod tests {
     }
 
     /// Each segment's properties are those of the deck written with the segment's plates as its
-    /// own (the JSON edited by hand here, not through `deck_in`): Kap Shui Mun's side spans.
+    /// own (the JSON edited by hand here, not through `deck_in`): the box girder with thicker
+    /// plates on its first 150 m.
     #[test]
     fn segment_properties_are_the_section_written_with_the_segments_plates() {
-        let value = crate::model::examples::example("kap-shui-mun").unwrap();
+        let mut value = crate::model::examples::example("box-girder").unwrap();
+        value["deck"]["segments"] = serde_json::json!([{"name": "side spans", "from": 0.0, "to": 150.0,
+            "plates": [{"plate": 0, "thickness": 0.04, "material": "steel"},
+                       {"plate": 2, "thickness": 0.03, "material": "steel"}]}]);
         let (model, _) = super::super::parse(&value).unwrap();
         let summary = section_summary(&model).unwrap().unwrap();
-        assert_eq!(summary.segments.len(), 2);
+        assert_eq!(summary.segments.len(), 1);
         let mut side = value.clone();
         let seg = value["deck"]["segments"][0].clone();
         for change in seg["plates"].as_array().unwrap() {
@@ -222,8 +226,8 @@ mod tests {
         let whole = section_summary(&side_model).unwrap().unwrap();
         assert_eq!(summary.segments[0].properties, whole.properties);
         assert_eq!(summary.segments[0].name.as_deref(), Some("side spans"));
-        assert_eq!(summary.segments[0].range, Some([0.0, 160.0]));
-        // The side spans' section is not the main span's (the check has teeth).
+        assert_eq!(summary.segments[0].range, Some([0.0, 150.0]));
+        // The segment's section is not the base section's (the check has teeth).
         assert!((summary.segments[0].properties.mass / summary.properties.mass - 1.0).abs() > 0.05);
     }
 
