@@ -16,11 +16,21 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::*;
 
+use crate::linalg::profile::{ComplexProfile, ProfileLuFailure};
+use crate::structure::bridge::BridgeModel;
+
 /// Deck on all unknowns (full-mode), in banded storage: `P(lambda) = lambda^2 M + lambda C + K` with
 /// `C = a M + b K_s - C_aer`, `K = K_s - K_aer` has the structural band plus the reach of the
 /// section load (knot-by-knot numbering keeps it close to that band), so a step costs a banded
 /// complex LU ([`crate::linalg::banded::ComplexBandLu`], `~ n kd^2`) or, with a kept factorisation,
 /// a banded solve (`~ n kd`); nothing of size `n x n` is formed.
+///
+/// A whole bridge (towers, piers, stays: [`crate::structure::bridge::BridgeModel`]) keeps the same
+/// equation on all the bridge's unknowns: `M`, `K_s` are its profile matrices (the deck's band
+/// plus a border of tower rows), the self-excited load acts on the deck's unknowns (the first),
+/// and `P` is factored on the profile's envelope widened by the load's reach
+/// ([`crate::linalg::profile::ComplexProfile`], LU without interchanges), so memory stays twice
+/// the complex profile.
 pub(super) struct FullSystem<'a> {
     /// The self-excited forces about the reference axis.
     pub(super) forces: Forces<'a>,
@@ -29,17 +39,32 @@ pub(super) struct FullSystem<'a> {
     pub(super) rayleigh: (f64, f64),
     /// The self-excited load on the unknowns, `G^T (S (x) A) G`.
     pub(super) load: &'a SectionLoad,
-    /// Sub- and superdiagonals of `P`.
+    /// Sub- and superdiagonals of `P` (a deck alone).
     pub(super) band: usize,
+    /// The whole bridge around the deck and the envelope of `P` on its unknowns, if there are towers.
+    pub(super) bridge: Option<(&'a BridgeModel, Vec<usize>)>,
 }
 
 impl<'a> FullSystem<'a> {
     pub(super) fn new(forces: Forces<'a>, deck: &'a DeckModel, load: &'a SectionLoad, rayleigh: (f64, f64)) -> Self {
         let band = deck.mass_band.half_bandwidth().max(deck.stiffness_band.half_bandwidth()).max(load.reach());
-        FullSystem { forces, deck, rayleigh, load, band }
+        FullSystem { forces, deck, rayleigh, load, band, bridge: None }
     }
 
-    /// `(yc, yk) -= (G(c) x, G(k) x)` for the section loads with 3x3 matrices `c` and `k`.
+    /// The system on a whole bridge's unknowns (type docs).
+    pub(super) fn with_bridge(mut self, whole: &'a BridgeModel) -> Self {
+        let mut pattern = Vec::new();
+        self.load.entries(|i, j, _, _, w| {
+            if w != 0.0 {
+                pattern.push((i, j));
+            }
+        });
+        self.bridge = Some((whole, ComplexProfile::envelope(&whole.mass, pattern)));
+        self
+    }
+
+    /// `(yc, yk) -= (G(c) x, G(k) x)` for the section loads with 3x3 matrices `c` and `k` (on the
+    /// deck's unknowns, the first of a bridge's).
     fn subtract_loads(
         &self,
         (c, k): (&Matrix3<f64>, &Matrix3<f64>),
@@ -47,14 +72,15 @@ impl<'a> FullSystem<'a> {
         (yc, yk): (&mut DVector<Complex<f64>>, &mut DVector<Complex<f64>>),
     ) {
         let (fc, fk) = self.load.apply_both((c, k), x);
-        *yc -= fc;
-        *yk -= fk;
+        let n = fc.len();
+        yc.rows_mut(0, n).zip_apply(&fc, |y, f| *y -= f);
+        yk.rows_mut(0, n).zip_apply(&fk, |y, f| *y -= f);
     }
 }
 
 impl Aeroelastic for FullSystem<'_> {
     fn dim(&self) -> usize {
-        self.deck.unknowns()
+        self.bridge.as_ref().map_or(self.deck.unknowns(), |(b, _)| b.unknowns())
     }
     fn width(&self) -> f64 {
         self.deck.width()
@@ -63,9 +89,18 @@ impl Aeroelastic for FullSystem<'_> {
     fn matrices(&self, wind_speed: f64, k: f64) -> Result<Matrices> {
         let (a, b) = self.rayleigh;
         let (ka, ca) = self.forces.matrices(self.width(), wind_speed, k)?;
-        let (mass, stiffness) = (self.deck.mass_dense(), self.deck.stiffness_dense());
-        let damping = &mass * a + &stiffness * b - self.load.matrix(&ca);
-        let stiffness = stiffness - self.load.matrix(&ka);
+        let (mass, stiffness) = match &self.bridge {
+            None => (self.deck.mass_dense(), self.deck.stiffness_dense()),
+            Some((whole, _)) => {
+                let n = whole.unknowns();
+                (DMatrix::from_fn(n, n, |i, j| whole.mass.get(i, j)), DMatrix::from_fn(n, n, |i, j| whole.stiffness.get(i, j)))
+            }
+        };
+        let m = self.load.unknowns();
+        let mut damping = &mass * a + &stiffness * b;
+        let mut stiffness = stiffness;
+        damping.view_mut((0, 0), (m, m)).zip_apply(&self.load.matrix(&ca), |d, l| *d -= l);
+        stiffness.view_mut((0, 0), (m, m)).zip_apply(&self.load.matrix(&ka), |d, l| *d -= l);
         Ok(Matrices { mass, damping, stiffness })
     }
     fn pencil(&self, wind_speed: f64, k: f64) -> Result<Box<dyn flutter::Pencil + '_>> {
@@ -92,9 +127,12 @@ impl Aeroelastic for FullSystem<'_> {
         true
     }
     /// The banded mass matrix on all unknowns (displacements and rotations weighted by their
-    /// inertia, so the MAC does not depend on their units).
+    /// inertia, so the MAC does not depend on their units); a bridge's profile mass.
     fn mass_product(&self, x: &DVector<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
-        Ok(self.deck.mass_band.mul_complex(x))
+        Ok(match &self.bridge {
+            None => self.deck.mass_band.mul_complex(x),
+            Some((whole, _)) => whole.mass.mul_complex(x),
+        })
     }
 }
 
@@ -107,13 +145,44 @@ pub(super) struct FullPencil<'a> {
     pub(super) damping: Matrix3<f64>,
 }
 
+impl FullPencil<'_> {
+    /// `P(lambda)` of a bridge on its envelope, factored without interchanges.
+    fn factor_bridge(
+        &self,
+        whole: &BridgeModel,
+        first: &[usize],
+        lambda: Complex<f64>,
+    ) -> std::result::Result<Box<dyn flutter::Factor>, flutter::Unfactored> {
+        let (a, b) = self.system.rayleigh;
+        let mut p = ComplexProfile::zeros(first.to_vec());
+        let one = Complex::new(1.0, 0.0);
+        // The envelope holds the bridge's and the load's pattern (`FullSystem::with_bridge`).
+        p.add_symmetric(&[(lambda * lambda + lambda * a, &whole.mass), (lambda * b + one, &whole.stiffness)])
+            .expect("P's envelope holds the bridge's");
+        self.system.load.entries(|i, j, alpha, beta, w| {
+            let (c, k) = (self.damping[(alpha, beta)], self.stiffness[(alpha, beta)]);
+            if w != 0.0 && (c != 0.0 || k != 0.0) {
+                p.add(i, j, -(lambda * (w * c) + w * k)).expect("P's envelope holds the load's pattern");
+            }
+        });
+        match p.lu() {
+            Ok(lu) => Ok(Box::new(lu)),
+            Err(ProfileLuFailure::ZeroPivot { row, .. }) => Err(flutter::Unfactored::ZeroPivot { row }),
+            Err(ProfileLuFailure::NonFinite { .. }) => Err(flutter::Unfactored::NonFinite),
+        }
+    }
+}
+
 impl flutter::Pencil for FullPencil<'_> {
     fn products(&self, x: &DVector<Complex<f64>>) -> [DVector<Complex<f64>>; 3] {
         let s = self.system;
         let (a, b) = s.rayleigh;
-        let (mx, ksx) = match s.deck.mass_band.mul_complex_pair(&s.deck.stiffness_band, x) {
-            Some(pair) => pair,
-            None => (s.deck.mass_band.mul_complex(x), s.deck.stiffness_band.mul_complex(x)),
+        let (mx, ksx) = match &s.bridge {
+            Some((whole, _)) => (whole.mass.mul_complex(x), whole.stiffness.mul_complex(x)),
+            None => match s.deck.mass_band.mul_complex_pair(&s.deck.stiffness_band, x) {
+                Some(pair) => pair,
+                None => (s.deck.mass_band.mul_complex(x), s.deck.stiffness_band.mul_complex(x)),
+            },
         };
         let mut cx = if a == 0.0 && b == 0.0 {
             DVector::from_element(x.len(), Complex::new(0.0, 0.0))
@@ -126,6 +195,9 @@ impl flutter::Pencil for FullPencil<'_> {
     }
     fn factor(&self, lambda: Complex<f64>) -> std::result::Result<Box<dyn flutter::Factor>, flutter::Unfactored> {
         let s = self.system;
+        if let Some((whole, first)) = &s.bridge {
+            return self.factor_bridge(whole, first, lambda);
+        }
         let (a, b) = s.rayleigh;
         let mut p = crate::linalg::banded::ComplexBand::zeros(s.dim(), s.band, s.band);
         let one = Complex::new(1.0, 0.0);
@@ -157,7 +229,11 @@ pub fn full_mode_matrices(model: &Model, wind_speed: f64, reduced_frequency: f64
     let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
     let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used)?;
     let forces = Forces::new(model, deck_reference(&setup.kinematics, setup.deck.width()))?;
-    FullSystem::new(forces, &setup.deck, &load, rayleigh).matrices(wind_speed, reduced_frequency)
+    let system = FullSystem::new(forces, &setup.deck, &load, rayleigh);
+    match &setup.bridge {
+        Some(whole) => system.with_bridge(whole).matrices(wind_speed, reduced_frequency),
+        None => system.matrices(wind_speed, reduced_frequency),
+    }
 }
 
 /// The anchor modes of a run's Rayleigh damping, lower frequency first: the first symmetric heave
@@ -280,15 +356,31 @@ const RELIEF_SHIFT: f64 = 1e-2;
 /// fixed point `x <- P (K_s + tau M)^-1 (P^T f + tau M x)`. An error when the stiffness cannot
 /// be factored (a deck so slender or so near a mechanism that `K_s` is singular to working
 /// precision without a rigid-body motion to deflate); the run then falls back to the chosen modes.
-pub(super) fn full_divergence_speed(forces: &Forces, deck: &DeckModel, load: &SectionLoad, modes: &[Mode]) -> Result<Option<f64>> {
+///
+/// A whole bridge (`whole`): `K_s` is the bridge's profile stiffness, which its towers and piers
+/// hold without rigid-body motion; its Cholesky factor ([`crate::linalg::profile`]) solves, the
+/// load acting on the deck's unknowns (the first).
+pub(super) fn full_divergence_speed(
+    forces: &Forces,
+    deck: &DeckModel,
+    whole: Option<&BridgeModel>,
+    load: &SectionLoad,
+    modes: &[Mode],
+) -> Result<Option<f64>> {
     let (a1, _) = forces.matrices(deck.deck.width, 1.0, STATIC_REDUCED_FREQUENCY)?;
     let largest = a1.amax();
     let columns: Vec<usize> = (0..3).filter(|&j| (0..3).any(|i| a1[(i, j)].abs() > STATIC_COLUMN * largest)).collect();
     if columns.is_empty() {
         return Ok(None);
     }
-    let rigid = crate::structure::modal::mass_orthonormal(deck, deck.rigid_body_modes()?)?;
-    let solve = static_solver(deck, &rigid, modes)?;
+    let rigid = match whole {
+        Some(_) => Vec::new(),
+        None => crate::structure::modal::mass_orthonormal(deck, deck.rigid_body_modes()?)?,
+    };
+    let solve = match whole {
+        Some(b) => bridge_static_solver(b)?,
+        None => static_solver(deck, &rigid, modes)?,
+    };
     let splines = load.splines();
     let order = columns.len() * splines;
     let mut q = DMatrix::zeros(order, order);
@@ -312,6 +404,18 @@ pub(super) fn full_divergence_speed(forces: &Forces, deck: &DeckModel, load: &Se
 
 /// A static solve `f -> x`.
 type StaticSolver<'a> = Box<dyn Fn(&DVector<f64>) -> DVector<f64> + 'a>;
+
+/// `f -> x` with `K_s x = f` on a bridge's unknowns, `f` on the deck's (the first): the bridge's
+/// profile Cholesky factor.
+fn bridge_static_solver(whole: &BridgeModel) -> Result<StaticSolver<'static>> {
+    let factor = whole.stiffness.cholesky()?;
+    let n = whole.unknowns();
+    Ok(Box::new(move |f| {
+        let mut padded = DVector::zeros(n);
+        padded.rows_mut(0, f.len()).copy_from(f);
+        factor.solve(&padded)
+    }))
+}
 
 /// `f -> x` with `K_s x = f` (a deck without rigid-body modes), or the inertia-relief response of
 /// [`full_divergence_speed`] (M-orthonormal rigid modes `rigid`).

@@ -714,7 +714,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     let mut fallback = None;
     let divergence = match model.analysis.method {
         Method::MultiMode => modal.divergence_speed()?,
-        Method::FullMode => match full_divergence_speed(&forces, deck, &load, modes) {
+        Method::FullMode => match full_divergence_speed(&forces, deck, bridge.as_ref(), &load, modes) {
             Ok(u) => u,
             Err(e) => {
                 fallback = Some(format!(
@@ -731,6 +731,10 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
         Method::FullMode => {
             let rayleigh = run_rayleigh(model.damping_ratio, modes, &used)?;
             let full = FullSystem::new(forces, deck, &load, rayleigh);
+            let full = match bridge {
+                Some(whole) => full.with_bridge(whole),
+                None => full,
+            };
             let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
             flutter::sweep(&full, &starts, speeds, progress)
         }

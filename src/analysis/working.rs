@@ -360,7 +360,7 @@ fn working_on(model: &Model, result: &RunResult, setup: &analysis::DeckSetup, re
     if method == Method::FullMode {
         notes.push(format!(
             "full-mode works on all {} unknowns; the matrices shown are projected on the natural modes {:?} for display",
-            deck.unknowns(),
+            result.unknowns,
             setup.chosen
         ));
     }

@@ -20,6 +20,13 @@ pub enum Unfactored {
     Singular,
     /// The matrix held a NaN or an infinity: the evaluation is broken, not an eigenvalue.
     NonFinite,
+    /// A factorisation without interchanges (a bridge's profile LU) met a pivot that is zero to
+    /// working precision in `row`: `P(lambda)` or only its leading block of that order is
+    /// singular, which it cannot tell apart, so this is no eigenvalue.
+    ZeroPivot {
+        /// The pivot row (0-based).
+        row: usize,
+    },
 }
 
 /// A factorisation of `P(sigma)`.
@@ -67,6 +74,15 @@ fn finite(y: DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
 impl Factor for DenseFactor {
     fn solve(&self, b: &DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
         self.0.solve(b).and_then(finite)
+    }
+}
+
+impl Factor for crate::linalg::profile::ComplexProfileLu {
+    fn solve(&self, b: &DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
+        crate::linalg::profile::ComplexProfileLu::solve(self, b)
+    }
+    fn solve_adjoint(&self, b: &DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
+        crate::linalg::profile::ComplexProfileLu::solve_adjoint(self, b)
     }
 }
 

@@ -80,6 +80,9 @@ pub enum PointFailure {
     Residual(f64),
     /// The aerodynamic forces could not be evaluated (the error names the wind speed and value).
     Aerodynamics(crate::Error),
+    /// `P(lambda)` of a bridge could not be factored without interchanges: the pivot of this row
+    /// vanished ([`crate::flutter::Unfactored::ZeroPivot`]).
+    ZeroPivot(usize),
 }
 
 /// Where a branch stands during a sweep.
@@ -128,6 +131,10 @@ impl PointFailure {
                 format!("the iteration settled with relative residual {r:.1e} (above {RESIDUAL_TOLERANCE:.0e}): no eigenpair")
             }
             PointFailure::Aerodynamics(e) => e.to_string(),
+            PointFailure::ZeroPivot(row) => format!(
+                "P(lambda) could not be factored without interchanges (the profile LU's pivot of row {row} is zero to \
+                 working precision)"
+            ),
         }
     }
 }
@@ -259,6 +266,7 @@ fn ruhe_step(
         Ok(factor) => factor,
         Err(Unfactored::Singular) => return Ok(Step::Exact),
         Err(Unfactored::NonFinite) => return Err(PointFailure::NonFinite("P(lambda)")),
+        Err(Unfactored::ZeroPivot { row }) => return Err(PointFailure::ZeroPivot(row)),
     };
     let y = factor.solve(&dz).ok_or(PointFailure::NonFinite("the solve P(lambda) y = P'(lambda) z"))?;
     let zy = z.dotc(&y);

@@ -9,7 +9,7 @@
 //! and `~ n kd` per long row, not the `n^3/3` of a dense factorisation. This is the banded
 //! matrix of [`crate::linalg::banded::SymmetricBand`] with a row-dependent bandwidth.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::linalg::banded::SymmetricBand;
 use crate::linalg::lanczos;
@@ -342,6 +342,276 @@ pub fn lowest_modes(
     lanczos::lowest(&pencil, &[], count, step)
 }
 
+/// A general complex matrix on a symmetric envelope ([`SymmetricProfile`]'s `first`), for the
+/// full-mode pencil `P(lambda) = lambda^2 M + lambda C + K - (lambda C_aer + K_aer)` of a whole
+/// bridge: `M`, `C_s`, `K_s` are the bridge's symmetric profiles and the self-excited load adds
+/// non-symmetric terms on the deck unknowns within its reach, so the pattern stays symmetric while
+/// the values are not. Row `i` of the strict lower triangle (`lower`, columns `first_i .. i`) and
+/// column `i` of the upper one with the diagonal (`upper`, rows `first_i ..= i`) share one slice
+/// layout.
+///
+/// [`ComplexProfile::lu`] is the profile (skyline) LU `A = L U` without interchanges (Crout-Doolittle
+/// by rows and columns, George & Liu 1981, Sec. 4.2; Bathe's COLSOL for unsymmetric skylines): `L`
+/// unit lower with the row profile, `U` with the column profile, no fill outside the envelope, so
+/// memory is twice the complex envelope and the cost `~ n kd^2` on the band plus `~ n kd` per
+/// border row, as the real Cholesky. Without interchanges a pivot can be small where a leading
+/// block of `P(sigma)` is near singular; the factor then serves the branch iteration less well
+/// (each step is still checked by its true residual, [`crate::flutter::RESIDUAL_TOLERANCE`]), and a
+/// pivot at or below [`PIVOT_FLOOR`] of its row's scale, or not finite, is an error value
+/// ([`ProfileLuFailure`]), never a division.
+#[derive(Clone, Debug)]
+pub struct ComplexProfile {
+    first: Vec<usize>,
+    start: Vec<usize>,
+    lower: Vec<Complex<f64>>,
+    upper: Vec<Complex<f64>>,
+}
+
+/// A pivot of [`ComplexProfile::lu`] at most this times the largest entry of its row and column
+/// of the matrix counts as zero: round-off of the elimination is of order machine epsilon times
+/// that scale, so such a pivot carries no digit.
+pub const PIVOT_FLOOR: f64 = 1e-14;
+
+/// Why a [`ComplexProfile`] has no LU factors without interchanges.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ProfileLuFailure {
+    /// The pivot of `row` is zero to working precision (`size` against the row's `scale`): the
+    /// matrix, or its leading block of that order, is singular; without interchanges the two
+    /// cannot be told apart.
+    ZeroPivot {
+        /// The pivot row (0-based).
+        row: usize,
+        /// `|u_ii|`.
+        size: f64,
+        /// The largest `|a_ij|`, `|a_ji|` of that row and column.
+        scale: f64,
+    },
+    /// The pivot of `row` is not finite: the matrix held a NaN or an infinity.
+    NonFinite {
+        /// The pivot row (0-based).
+        row: usize,
+    },
+}
+
+impl std::fmt::Display for ProfileLuFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ProfileLuFailure::ZeroPivot { row, size, scale } => {
+                write!(f, "pivot {size:e} of row {row} is zero to working precision (row scale {scale:e})")
+            }
+            ProfileLuFailure::NonFinite { row } => write!(f, "non-finite pivot in row {row}"),
+        }
+    }
+}
+
+impl From<ProfileLuFailure> for Error {
+    fn from(failure: ProfileLuFailure) -> Error {
+        Error::numerical("profile LU", failure.to_string())
+    }
+}
+
+impl ComplexProfile {
+    /// Zero matrix on the envelope `first` (`first[i] <= i`).
+    pub fn zeros(first: Vec<usize>) -> ComplexProfile {
+        let mut start = Vec::with_capacity(first.len() + 1);
+        let mut total = 0;
+        for (i, &f) in first.iter().enumerate() {
+            start.push(total);
+            total += i - f + 1;
+        }
+        start.push(total);
+        let zero = Complex::new(0.0, 0.0);
+        ComplexProfile { first, start, lower: vec![zero; total], upper: vec![zero; total] }
+    }
+
+    /// The envelope of `a` widened so that row `i` reaches column `reach_first[i]` (for the rows
+    /// given): the union of a structure's envelope and a load's pattern.
+    pub fn envelope(a: &SymmetricProfile, wider: impl IntoIterator<Item = (usize, usize)>) -> Vec<usize> {
+        let mut first = a.first.clone();
+        for (i, j) in wider {
+            let (i, j) = if i >= j { (i, j) } else { (j, i) };
+            if i < first.len() {
+                first[i] = first[i].min(j);
+            }
+        }
+        first
+    }
+
+    /// Order n.
+    pub fn order(&self) -> usize {
+        self.first.len()
+    }
+
+    /// Stored complex entries (both triangles, diagonal once).
+    pub fn stored(&self) -> usize {
+        2 * self.lower.len() - self.order()
+    }
+
+    /// Slot of `(i, j)` and whether it is in the lower triangle (`i > j`), `None` outside.
+    fn slot(&self, i: usize, j: usize) -> Option<(usize, bool)> {
+        let (r, c) = if i >= j { (i, j) } else { (j, i) };
+        (r < self.order() && c >= self.first[r]).then(|| (self.start[r] + c - self.first[r], i > j))
+    }
+
+    /// Entry `A[i][j]` (zero outside the envelope).
+    pub fn get(&self, i: usize, j: usize) -> Complex<f64> {
+        self.slot(i, j).map_or(Complex::new(0.0, 0.0), |(s, low)| if low { self.lower[s] } else { self.upper[s] })
+    }
+
+    /// `A[i][j] += value` (only that entry). Entries outside the envelope are an error.
+    pub fn add(&mut self, i: usize, j: usize, value: Complex<f64>) -> Result<()> {
+        let (s, low) = self.slot(i, j).ok_or_else(|| {
+            Error::numerical("profile assembly", format!("entry ({i}, {j}) outside the envelope of order {}", self.order()))
+        })?;
+        if low {
+            self.lower[s] += value;
+        } else {
+            self.upper[s] += value;
+        }
+        Ok(())
+    }
+
+    /// `A += sum c S` for symmetric profiles `S` whose envelope lies within this one (the
+    /// quadratic `(lambda^2 + a lambda) M + (b lambda + 1) K`).
+    pub fn add_symmetric(&mut self, terms: &[(Complex<f64>, &SymmetricProfile)]) -> Result<()> {
+        for &(c, s) in terms {
+            if s.order() != self.order() || s.first.iter().zip(&self.first).any(|(a, b)| a < b) {
+                return Err(Error::numerical("profile assembly", "a symmetric profile outside the complex envelope"));
+            }
+            for i in 0..self.order() {
+                let offset = self.start[i] + s.first[i] - self.first[i];
+                let row = s.row(i);
+                for (k, &a) in row.iter().enumerate() {
+                    let v = c * a;
+                    self.upper[offset + k] += v;
+                    if k + 1 < row.len() {
+                        self.lower[offset + k] += v;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `A x`.
+    pub fn mul_vector(&self, x: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
+        let n = self.order();
+        let mut y = DVector::from_element(n, Complex::new(0.0, 0.0));
+        for i in 0..n {
+            let (f, s) = (self.first[i], self.start[i]);
+            let (low, up) = (&self.lower[s..s + i - f], &self.upper[s..s + i - f + 1]);
+            let mut acc = up[i - f] * x[i];
+            for (k, (&l, &u)) in low.iter().zip(&up[..i - f]).enumerate() {
+                acc += l * x[f + k];
+                y[f + k] += u * x[i];
+            }
+            y[i] += acc;
+        }
+        y
+    }
+
+    /// LU factors without interchanges (type docs), or why there are none.
+    pub fn lu(mut self) -> std::result::Result<ComplexProfileLu, ProfileLuFailure> {
+        let n = self.order();
+        let dot = |a: &[Complex<f64>], b: &[Complex<f64>]| a.iter().zip(b).fold(Complex::new(0.0, 0.0), |s, (&x, &y)| s + x * y);
+        for i in 0..n {
+            let (fi, si) = (self.first[i], self.start[i]);
+            let scale = self.lower[si..si + i - fi]
+                .iter()
+                .chain(&self.upper[si..si + i - fi + 1])
+                .fold(0.0f64, |m, c| m.max(c.norm()));
+            for j in fi..i {
+                let (fj, sj) = (self.first[j], self.start[j]);
+                let lo = fi.max(fj);
+                // U[j][i] = A[j][i] - sum_k L[j][k] U[k][i], k in lo..j.
+                let u = dot(&self.lower[sj + lo - fj..sj + j - fj], &self.upper[si + lo - fi..si + j - fi]);
+                self.upper[si + j - fi] -= u;
+                // L[i][j] = (A[i][j] - sum_k L[i][k] U[k][j]) / U[j][j].
+                let l = dot(&self.lower[si + lo - fi..si + j - fi], &self.upper[sj + lo - fj..sj + j - fj]);
+                self.lower[si + j - fi] = (self.lower[si + j - fi] - l) / self.upper[sj + j - fj];
+            }
+            let d = dot(&self.lower[si..si + i - fi], &self.upper[si..si + i - fi]);
+            let pivot = self.upper[si + i - fi] - d;
+            if !(pivot.re.is_finite() && pivot.im.is_finite()) {
+                return Err(ProfileLuFailure::NonFinite { row: i });
+            }
+            if !(pivot.norm() > PIVOT_FLOOR * scale) {
+                return Err(ProfileLuFailure::ZeroPivot { row: i, size: pivot.norm(), scale });
+            }
+            self.upper[si + i - fi] = pivot;
+        }
+        Ok(ComplexProfileLu { factor: self })
+    }
+}
+
+/// The factors `L` (unit lower, by rows) and `U` (by columns) of [`ComplexProfile::lu`].
+#[derive(Clone, Debug)]
+pub struct ComplexProfileLu {
+    factor: ComplexProfile,
+}
+
+impl ComplexProfileLu {
+    /// Solve `A x = b` (`L y = b`, then `U x = y`); `None` on a wrong length or a non-finite result.
+    pub fn solve(&self, b: &DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
+        let a = &self.factor;
+        let n = a.order();
+        if b.len() != n {
+            return None;
+        }
+        let mut x = b.clone();
+        let v = x.as_mut_slice();
+        for i in 0..n {
+            let (f, s) = (a.first[i], a.start[i]);
+            let sum = a.lower[s..s + i - f].iter().zip(&v[f..i]).fold(Complex::new(0.0, 0.0), |acc, (&l, &y)| acc + l * y);
+            v[i] -= sum;
+        }
+        for i in (0..n).rev() {
+            let (f, s) = (a.first[i], a.start[i]);
+            let col = &a.upper[s..s + i - f + 1];
+            v[i] /= col[i - f];
+            let xi = v[i];
+            for (t, &u) in v[f..i].iter_mut().zip(&col[..i - f]) {
+                *t -= u * xi;
+            }
+        }
+        x.iter().all(|c| c.re.is_finite() && c.im.is_finite()).then_some(x)
+    }
+
+    /// Solve `A^H x = b` (`U^H y = b`, then `L^H x = y`); `None` on a wrong length or a
+    /// non-finite result.
+    pub fn solve_adjoint(&self, b: &DVector<Complex<f64>>) -> Option<DVector<Complex<f64>>> {
+        let a = &self.factor;
+        let n = a.order();
+        if b.len() != n {
+            return None;
+        }
+        let mut x = b.clone();
+        let v = x.as_mut_slice();
+        for i in 0..n {
+            let (f, s) = (a.first[i], a.start[i]);
+            let col = &a.upper[s..s + i - f + 1];
+            let sum = col[..i - f].iter().zip(&v[f..i]).fold(Complex::new(0.0, 0.0), |acc, (&u, &y)| acc + u.conj() * y);
+            v[i] = (v[i] - sum) / col[i - f].conj();
+        }
+        for i in (0..n).rev() {
+            let (f, s) = (a.first[i], a.start[i]);
+            let xi = v[i];
+            for (t, &l) in v[f..i].iter_mut().zip(&a.lower[s..s + i - f]) {
+                *t -= l.conj() * xi;
+            }
+        }
+        x.iter().all(|c| c.re.is_finite() && c.im.is_finite()).then_some(x)
+    }
+}
+
+impl SymmetricProfile {
+    /// `A x` for a complex `x` (real and imaginary parts apart).
+    pub fn mul_complex(&self, x: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
+        let (re, im) = (self.mul_vector(&x.map(|c| c.re)), self.mul_vector(&x.map(|c| c.im)));
+        re.zip_map(&im, Complex::new)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -397,5 +667,55 @@ mod tests {
         assert!(a.cholesky().is_err());
         let other = SymmetricProfile::with_entries(4, [(3, 0)]);
         assert!(a.add_scaled(1.0, &other).is_none());
+    }
+
+    /// A complex non-symmetric matrix on the bordered pattern of [`bordered`]: its LU solves
+    /// `A x = b` and `A^H x = b` as the dense LU does, to round-off, and its product matches.
+    #[test]
+    fn complex_profile_lu_solves_like_dense() {
+        let n = 30;
+        let (pattern, _) = bordered(n);
+        let mut a = ComplexProfile::zeros(pattern.first.clone());
+        let mut dense = DMatrix::from_element(n, n, Complex::new(0.0, 0.0));
+        for i in 0..n {
+            for j in pattern.first[i]..=i {
+                let v = pattern.get(i, j);
+                if v == 0.0 {
+                    continue;
+                }
+                // Unsymmetric values on the symmetric pattern: a^T != a, a^H != a.
+                let (lij, uji) = (Complex::new(v, 0.3 * v), Complex::new(0.7 * v, -0.2 * v));
+                a.add(i, j, lij).unwrap();
+                dense[(i, j)] += lij;
+                if i != j {
+                    a.add(j, i, uji).unwrap();
+                    dense[(j, i)] += uji;
+                }
+            }
+        }
+        let b = DVector::from_fn(n, |i, _| Complex::new((i as f64).cos() + 2.0, (i as f64 * 0.7).sin()));
+        assert!((a.mul_vector(&b) - &dense * &b).norm() < TOL * b.norm() * dense.norm());
+        let lu = a.clone().lu().unwrap();
+        let x = lu.solve(&b).unwrap();
+        assert!((&dense * &x - &b).norm() < TOL * b.norm());
+        let y = lu.solve_adjoint(&b).unwrap();
+        assert!((dense.adjoint() * &y - &b).norm() < TOL * b.norm());
+        // Memory: twice the real envelope (less the diagonal), far below n^2.
+        assert_eq!(a.stored(), 2 * pattern.stored() - n);
+    }
+
+    /// A zero pivot (a matrix that needs an interchange, [[0, 1], [1, 0]]) and a NaN are error
+    /// values naming the row, never a division.
+    #[test]
+    fn complex_profile_zero_and_nonfinite_pivots_are_errors() {
+        let mut a = ComplexProfile::zeros(vec![0, 0]);
+        a.add(0, 1, Complex::new(1.0, 0.0)).unwrap();
+        a.add(1, 0, Complex::new(1.0, 0.0)).unwrap();
+        assert!(matches!(a.lu(), Err(ProfileLuFailure::ZeroPivot { row: 0, .. })));
+        let mut b = ComplexProfile::zeros(vec![0, 0]);
+        b.add(0, 0, Complex::new(1.0, 0.0)).unwrap();
+        b.add(1, 1, Complex::new(f64::NAN, 0.0)).unwrap();
+        assert!(matches!(b.lu(), Err(ProfileLuFailure::NonFinite { row: 1 })));
+        assert!(ComplexProfile::zeros(vec![0, 1]).add(1, 0, Complex::new(1.0, 0.0)).is_err());
     }
 }

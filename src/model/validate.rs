@@ -1185,13 +1185,6 @@ impl Findings {
             self.error("towers", "[...]", "towers and stays stand with a deck, not with a section model");
             return;
         };
-        if model.analysis.method == crate::model::Method::FullMode {
-            self.error(
-                "analysis.method",
-                "\"full_mode\"",
-                "a bridge with towers and stays runs multi-mode (its stays couple unknowns far apart along the span, so the full-mode band does not hold it)",
-            );
-        }
         // A stay's working stress is hundreds of MPa; below 1 MPa it was likely given in MPa.
         let stresses = model.cables.iter().enumerate().map(|(i, c)| (format!("cables[{i}].stress"), c.stress));
         let stresses = stresses.chain(model.stay_layouts.iter().enumerate().map(|(i, l)| (format!("stay_layouts[{i}].stress"), l.stress)));
