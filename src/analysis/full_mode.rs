@@ -367,7 +367,9 @@ pub(super) fn full_divergence_speed(
     load: &SectionLoad,
     modes: &[Mode],
 ) -> Result<Option<f64>> {
-    let (a1, _) = forces.matrices(deck.deck.width, 1.0, STATIC_REDUCED_FREQUENCY)?;
+    // The aerodynamic width of the run (a cross-section's extent or `deck.aero_width`), as the
+    // sweep's: not the flat plate's `deck.width` field.
+    let (a1, _) = forces.matrices(deck.width(), 1.0, STATIC_REDUCED_FREQUENCY)?;
     let largest = a1.amax();
     let columns: Vec<usize> = (0..3).filter(|&j| (0..3).any(|i| a1[(i, j)].abs() > STATIC_COLUMN * largest)).collect();
     if columns.is_empty() {

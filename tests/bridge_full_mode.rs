@@ -1,0 +1,110 @@
+//! Full-mode flutter of a whole cable-stayed bridge (issue 22): the Kap Shui Mun preset
+//! (`stripflutter example kap-shui-mun`, towers, piers and 176 stays) run full-mode on all the
+//! bridge's unknowns against multi-mode on its natural modes. Both solve the same equation of
+//! motion; multi-mode truncates it to the modes listed, so as modes are added its critical speed
+//! must come to the full-mode one. The preset is rebuilt on another branch, so every number here
+//! is computed in the test by both methods, none recorded.
+
+use serde_json::{json, Value};
+use stripflutter::analysis::{self, RunResult};
+use stripflutter::model::examples;
+
+/// Issue 22: full-mode within 1 % in critical speed of the many-mode multi-mode run on the
+/// extended study. Measured on this preset: 80 modes 417.8724 m/s against full-mode 417.8710
+/// (3.4e-6); 1e-3 is the bound asserted, ten times inside the issue's 1 %, with room for the
+/// rebuilt preset's truncation.
+const MANY_MODE_AGREEMENT: f64 = 1e-3;
+/// The flutter pair alone (2 modes) is a coarse truncation: measured 1.1e-3 from full-mode
+/// (418.31 m/s), and the issue's 1 % is what a two-mode study is expected to hold.
+const TWO_MODE_AGREEMENT: f64 = 0.01;
+/// Below flutter (5 to 95 m/s) each followed branch's frequency, full-mode against multi-mode on
+/// the preset's own modes: they differ by the modes left out of the projection, measured at most
+/// 4.9e-5 relative (branch of mode 8 at 95 m/s); 1e-4 bounds it.
+const FREQUENCY_AGREEMENT: f64 = 1e-4;
+/// The decrements there, relative to the decrement: measured at most 3.4e-3 (branch of mode 5 at
+/// 95 m/s, the truncated coupling of the aerodynamic damping); 1e-2 bounds it.
+const DECREMENT_AGREEMENT: f64 = 1e-2;
+
+fn preset() -> Value {
+    examples::example("kap-shui-mun").expect("the preset exists")
+}
+
+fn run(v: &Value) -> RunResult {
+    let (model, _) = analysis::parse(v).expect("the model parses");
+    analysis::run(&model, &mut |_| true).expect("the run succeeds")
+}
+
+/// The preset with `method` and, when given, the modes `modes` followed and projected on.
+fn with(method: &str, modes: Option<Vec<usize>>, speeds: Option<(f64, f64, f64)>) -> Value {
+    let mut v = preset();
+    v["analysis"]["method"] = json!(method);
+    if let Some(list) = modes {
+        let count = list.iter().copied().max().unwrap_or(0).max(v["modes"].as_u64().unwrap_or(0) as usize);
+        v["modes"] = json!(count);
+        v["analysis"]["modes"] = json!(list);
+    }
+    if let Some((from, to, step)) = speeds {
+        v["wind_speed"] = json!({"from": from, "to": to, "step": step});
+    }
+    v
+}
+
+/// The preset as it is (5 to 95 m/s): full-mode runs on the whole bridge, finds no flutter as
+/// multi-mode does, and every branch's frequency and decrement agree with multi-mode's at every
+/// wind speed.
+#[test]
+fn kap_shui_mun_full_mode_runs_on_the_whole_bridge_and_agrees_below_flutter() {
+    let full = run(&with("full_mode", None, None));
+    let multi = run(&with("multi_mode", None, None));
+    assert_eq!(full.unknowns, multi.unknowns);
+    assert_eq!((full.flutter.critical_wind_speed, multi.flutter.critical_wind_speed), (None, None));
+    assert_eq!(full.flutter.branches.len(), multi.flutter.branches.len());
+    for (f, m) in full.flutter.branches.iter().zip(&multi.flutter.branches) {
+        assert_eq!((f.mode, &f.wind_speed), (m.mode, &m.wind_speed));
+        for i in 0..f.wind_speed.len() {
+            let (ff, fm) = (f.frequency_hz[i].expect("full-mode point"), m.frequency_hz[i].expect("multi-mode point"));
+            let (df, dm) = (f.log_decrement[i].unwrap(), m.log_decrement[i].unwrap());
+            assert!((ff / fm - 1.0).abs() < FREQUENCY_AGREEMENT, "mode {} at {} m/s: {ff} against {fm} Hz", f.mode, f.wind_speed[i]);
+            assert!((df / dm - 1.0).abs() < DECREMENT_AGREEMENT, "mode {} at {} m/s: decrement {df} against {dm}", f.mode, f.wind_speed[i]);
+        }
+    }
+}
+
+/// The extended study (350 to 450 m/s, around the flat-plate flutter near 418 m/s that the
+/// preset's suggested study finds): multi-mode on the flutter pair (first symmetric heave and
+/// torsion, modes 3 and 8), the lowest 8, 20 and 80 modes, against full-mode. The many-mode run
+/// agrees within [`MANY_MODE_AGREEMENT`], closer than the two-mode one; the table is in
+/// docs/performance.md ("Full-mode flutter of whole bridges").
+#[test]
+fn kap_shui_mun_full_mode_flutter_is_the_limit_of_multi_mode_as_modes_are_added() {
+    let study = Some((350.0, 450.0, 5.0));
+    let full = run(&with("full_mode", None, study));
+    let u_full = full.flutter.critical_wind_speed.expect("full-mode finds flutter in the extended study");
+    assert_eq!(full.flutter.critical_source, Some(stripflutter::flutter::CriticalSource::Refined));
+    let critical = |modes: Vec<usize>| run(&with("multi_mode", Some(modes), study)).flutter.critical_wind_speed.expect("flutter");
+    let error = |u: f64| (u / u_full - 1.0).abs();
+    let two = error(critical(vec![3, 8]));
+    let lowest = |n: usize| (1..=n).collect::<Vec<_>>();
+    let many = error(critical(lowest(80)));
+    for n in [8, 20] {
+        let e = error(critical(lowest(n)));
+        assert!(e < TWO_MODE_AGREEMENT, "{n} modes: {e:e} from full-mode {u_full} m/s");
+    }
+    assert!(two < TWO_MODE_AGREEMENT, "2 modes: {two:e} from full-mode {u_full} m/s");
+    assert!(many < MANY_MODE_AGREEMENT, "80 modes: {many:e} from full-mode {u_full} m/s");
+    assert!(many < two, "80 modes ({many:e}) no closer to full-mode than the flutter pair ({two:e})");
+}
+
+/// Static divergence on all the bridge's unknowns (the suggested study, to 550 m/s): found, at
+/// the aerodynamic width of the cross-section (35.7 m; the flat plate's `deck.width` field is not
+/// the width of a cross-section deck), and close to multi-mode's in the preset's modes, which
+/// truncate the static flexibility (measured: full-mode 483.8 against 489.6 m/s in 20 modes).
+#[test]
+fn kap_shui_mun_full_mode_divergence_is_found_beside_multi_mode() {
+    /// Truncating the static flexibility to 20 modes: measured 1.2 %; 3 % bounds it.
+    const DIVERGENCE_AGREEMENT: f64 = 0.03;
+    let study = Some((350.0, 550.0, 50.0));
+    let full = run(&with("full_mode", None, study)).flutter.divergence_wind_speed.expect("full-mode divergence");
+    let multi = run(&with("multi_mode", None, study)).flutter.divergence_wind_speed.expect("multi-mode divergence");
+    assert!((full / multi - 1.0).abs() < DIVERGENCE_AGREEMENT, "full-mode {full} against multi-mode {multi} m/s");
+}
