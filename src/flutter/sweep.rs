@@ -457,7 +457,6 @@ pub fn sweep(
         if cancelled { None } else { find_critical(system, &branches, &non_oscillatory, &speeds_done, &mut warnings, &mut shifts) };
     let factorisations = shifts.iter().map(|s| s.factorisations).sum();
     let steps = shifts.iter().map(|s| s.steps).sum();
-    if std::env::var("SF_DEBUG").is_ok() { eprintln!("DEBUG factorisations {factorisations} steps {steps}"); }
     Sweep { wind_speeds: speeds_done, branches, critical, warnings, cancelled, factorisations, steps }
 }
 

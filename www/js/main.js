@@ -162,7 +162,21 @@ export function estimateCost(model) {
   const full = model.analysis?.method === 'full_mode';
   const perSweep = full ? 0.3 : 0.02;
   const bytes = INSTANCE_BYTES + (full ? 3 * 16 * n * (4 * kd + 1) : 4 * 8 * n * (kd + 1));
+  if (full && model.towers?.length) return bridgeFullCost(model, speeds);
   return { unknowns: n, seconds: perSweep * (n / 135) ** 1.5 * (speeds / 150), megabytes: bytes / 1e6 };
+}
+
+/**
+ * Full-mode of a whole bridge (towers and stays, issue 22): scaled from the one bridge measured,
+ * `kap-shui-mun` (1539 unknowns, 100 sections, 176 stays; docs/performance.md "Full-mode flutter
+ * of whole bridges"): 1.1 s native for its 19 wind speeds below flutter, so ~0.06 s a speed,
+ * times 1.5 for Chromium, with the profile LU's cost growing as the square of the sections
+ * (band plus border); 24 MB above the multi-mode run's memory, growing alike. A rough figure:
+ * near flutter a speed costs more factorisations (the extended study 350 to 550 m/s: see there).
+ */
+function bridgeFullCost(model, speeds) {
+  const grow = (Number(model.mesh?.sections ?? fields.defaultValue('mesh.sections')) / 100) ** 2;
+  return { unknowns: null, bridge: true, seconds: 0.09 * speeds * grow, megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6 };
 }
 /** The wasm instance before a run (code, data, stack), measured after a 1 x 1 run: 1.5 MB. */
 const INSTANCE_BYTES = 1.5e6;
@@ -171,7 +185,12 @@ const INSTANCE_BYTES = 1.5e6;
 function updateSizeWarning(model) {
   const cost = estimateCost(model);
   const big = cost && (cost.seconds > WARN_SECONDS || cost.megabytes > WARN_MEGABYTES);
-  $('size-warning').hidden = !big;
+  // Full-mode on a whole bridge always says its estimated cost (it is seconds, not milliseconds).
+  $('size-warning').hidden = !(big || cost?.bridge);
+  if (cost?.bridge) {
+    $('size-warning').textContent = `Full-mode on the whole bridge: about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB (estimated).`;
+    return;
+  }
   $('size-warning').textContent = big ? `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.` : '';
 }
 
