@@ -94,7 +94,8 @@ fn bad_bridges_are_named_by_field() {
     assert!(has(&errors, "stay_layouts[0].layout", "must be one of fan, semi_fan, harp"));
     let mut full = bridge();
     full["analysis"] = json!({"method": "full_mode"});
-    assert!(has(&list(&full), "analysis.method", "multi-mode"));
+    // Full-mode of a whole bridge runs (issue 22, tests/bridge_full_mode.rs): not refused.
+    assert!(analysis::parse(&full).is_ok(), "{:?}", analysis::parse(&full).err());
 }
 
 // ------------------------------------------------------------------ what the page draws
