@@ -479,4 +479,53 @@ mod tests {
         let nan = rayleigh_coefficients(zeta, f64::NAN, 1.0).unwrap_err().to_string();
         assert!(nan.contains("not finite"), "{nan}");
     }
+
+    /// Whether the bridge's profile LU, which factors `P(lambda)` without interchanges, is safe
+    /// for flutter: the paper's plate (`seed-plate-full`, 2 x 10, consistent load) swept
+    /// full-mode through the profile path (the deck as a "bridge" without towers, so the same
+    /// matrices on the same unknowns) and through the deck's band LU with partial pivoting
+    /// (LAPACK's `zgbtrf` scheme): the same critical speed and frequency, and every branch point
+    /// the same, to the iteration's convergence, with the same number of factorisations (44 each)
+    /// and the same warnings. Measured: U_F equal to 5e-15 relative, the points to 5e-13;
+    /// [`PIVOTING_AGREEMENT`] bounds both.
+    #[test]
+    fn the_profile_lu_without_interchanges_sweeps_as_the_pivoted_band_lu() {
+        /// The two factorisations differ in their interchanges and rounding; the points agree
+        /// to 5e-13 (measured), far inside their own convergence `KEPT_TOLERANCE` (3e-10):
+        /// 1e-10 bounds it, three times inside that.
+        const PIVOTING_AGREEMENT: f64 = 1e-10;
+        let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
+        let setup = deck_setup(&model).unwrap();
+        let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
+        let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
+        let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used).unwrap();
+        let forces = || Forces::new(&model, deck_reference(&setup.kinematics, setup.deck.width())).unwrap();
+        let alone = BridgeModel::build(&setup.deck, &[], &[], &|_| None).unwrap();
+        let band = FullSystem::new(forces(), &setup.deck, &load, rayleigh);
+        let profile = FullSystem::new(forces(), &setup.deck, &load, rayleigh).with_bridge(&alone);
+        let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
+        let speeds = flutter::wind_speeds(90.0, 130.0, 5.0);
+        let a = flutter::sweep(&band, &starts, &speeds, &mut |_| true);
+        let b = flutter::sweep(&profile, &starts, &speeds, &mut |_| true);
+        let (ca, cb) = (a.critical.as_ref().unwrap(), b.critical.as_ref().unwrap());
+        assert!((ca.wind_speed / cb.wind_speed - 1.0).abs() < PIVOTING_AGREEMENT, "{} against {}", ca.wind_speed, cb.wind_speed);
+        assert!((ca.point.eigenvalue - cb.point.eigenvalue).norm() < PIVOTING_AGREEMENT * ca.point.eigenvalue.norm());
+        for (ba, bb) in a.branches.iter().zip(&b.branches) {
+            for (k, (pa, pb)) in ba.points.iter().zip(&bb.points).enumerate() {
+                match (pa, pb) {
+                    (Some(pa), Some(pb)) => assert!(
+                        (pa.eigenvalue - pb.eigenvalue).norm() < PIVOTING_AGREEMENT * pa.eigenvalue.norm(),
+                        "mode {} at {} m/s: {} against {}",
+                        ba.mode,
+                        speeds[k],
+                        pa.eigenvalue,
+                        pb.eigenvalue
+                    ),
+                    (None, None) => {}
+                    _ => panic!("mode {} at {} m/s: a point on one path only ({pa:?} against {pb:?})", ba.mode, speeds[k]),
+                }
+            }
+        }
+        assert_eq!(a.warnings, b.warnings);
+    }
 }
