@@ -53,13 +53,14 @@ impl<'a> FullSystem<'a> {
 
     /// The system on a whole bridge's unknowns (type docs).
     pub(super) fn with_bridge(mut self, whole: &'a BridgeModel) -> Self {
-        let mut pattern = Vec::new();
+        let mut first = ComplexProfile::envelope(&whole.mass, std::iter::empty());
         self.load.entries(|i, j, _, _, w| {
-            if w != 0.0 {
-                pattern.push((i, j));
+            let (row, column) = (i.max(j), i.min(j));
+            if w != 0.0 && column < first[row] {
+                first[row] = column;
             }
         });
-        self.bridge = Some((whole, ComplexProfile::envelope(&whole.mass, pattern)));
+        self.bridge = Some((whole, first));
         self
     }
 
