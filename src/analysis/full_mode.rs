@@ -179,7 +179,10 @@ impl flutter::Pencil for FullPencil<'_> {
         let s = self.system;
         let (a, b) = s.rayleigh;
         let (mx, ksx) = match &s.bridge {
-            Some((whole, _)) => (whole.mass.mul_complex(x), whole.stiffness.mul_complex(x)),
+            Some((whole, _)) => match whole.mass.mul_complex_pair(&whole.stiffness, x) {
+                Some(pair) => pair,
+                None => (whole.mass.mul_complex(x), whole.stiffness.mul_complex(x)),
+            },
             None => match s.deck.mass_band.mul_complex_pair(&s.deck.stiffness_band, x) {
                 Some(pair) => pair,
                 None => (s.deck.mass_band.mul_complex(x), s.deck.stiffness_band.mul_complex(x)),

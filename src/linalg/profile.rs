@@ -368,14 +368,15 @@ pub struct ComplexProfile {
 }
 
 /// A pivot of [`ComplexProfile::lu`] at most this times the largest entry of its row and column
-/// of the matrix counts as zero: round-off of the elimination is of order machine epsilon times
+/// of the matrix (sizes as the largest of `|re|`, `|im|`) counts as zero: round-off of the elimination is of order machine epsilon times
 /// that scale, so such a pivot carries no digit.
 pub const PIVOT_FLOOR: f64 = 1e-14;
 
 /// Why a [`ComplexProfile`] has no LU factors without interchanges.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ProfileLuFailure {
-    /// The pivot of `row` is zero to working precision (`size` against the row's `scale`): the
+    /// The pivot of `row` is zero to working precision (`size` against the row's `scale`, both
+    /// the largest of `|re|`, `|im|`): the
     /// matrix, or its leading block of that order, is singular; without interchanges the two
     /// cannot be told apart.
     ZeroPivot {
@@ -513,13 +514,12 @@ impl ComplexProfile {
     /// LU factors without interchanges (type docs), or why there are none.
     pub fn lu(mut self) -> std::result::Result<ComplexProfileLu, ProfileLuFailure> {
         let n = self.order();
-        let dot = |a: &[Complex<f64>], b: &[Complex<f64>]| a.iter().zip(b).fold(Complex::new(0.0, 0.0), |s, (&x, &y)| s + x * y);
+        let dot = complex_dot;
         for i in 0..n {
             let (fi, si) = (self.first[i], self.start[i]);
-            let scale = self.lower[si..si + i - fi]
-                .iter()
-                .chain(&self.upper[si..si + i - fi + 1])
-                .fold(0.0f64, |m, c| m.max(c.norm()));
+            // The largest |re| or |im| (within a factor sqrt 2 of the modulus, without a hypot).
+            let size = |c: &Complex<f64>| c.re.abs().max(c.im.abs());
+            let scale = self.lower[si..si + i - fi].iter().chain(&self.upper[si..si + i - fi + 1]).fold(0.0f64, |m, c| m.max(size(c)));
             for j in fi..i {
                 let (fj, sj) = (self.first[j], self.start[j]);
                 let lo = fi.max(fj);
@@ -535,13 +535,40 @@ impl ComplexProfile {
             if !(pivot.re.is_finite() && pivot.im.is_finite()) {
                 return Err(ProfileLuFailure::NonFinite { row: i });
             }
-            if !(pivot.norm() > PIVOT_FLOOR * scale) {
-                return Err(ProfileLuFailure::ZeroPivot { row: i, size: pivot.norm(), scale });
+            if !(size(&pivot) > PIVOT_FLOOR * scale) {
+                return Err(ProfileLuFailure::ZeroPivot { row: i, size: size(&pivot), scale });
             }
             self.upper[si + i - fi] = pivot;
         }
         Ok(ComplexProfileLu { factor: self })
     }
+}
+
+/// `sum_k a_k b_k` of two complex slices, with the real products summed in four independent
+/// accumulators (two interleaved halves of each of `re re`, `im im`, `re im`, `im re`), so that
+/// the long rows of a bridge's border do not wait on one chain of additions. The order of the sum
+/// differs from a plain fold only by rounding.
+fn complex_dot(a: &[Complex<f64>], b: &[Complex<f64>]) -> Complex<f64> {
+    let mut acc = [0.0f64; 8];
+    let (pairs_a, rest_a) = a.split_at(a.len() - a.len() % 2);
+    let (pairs_b, rest_b) = b[..a.len()].split_at(pairs_a.len());
+    for (x, y) in pairs_a.chunks_exact(2).zip(pairs_b.chunks_exact(2)) {
+        acc[0] += x[0].re * y[0].re;
+        acc[1] += x[0].im * y[0].im;
+        acc[2] += x[0].re * y[0].im;
+        acc[3] += x[0].im * y[0].re;
+        acc[4] += x[1].re * y[1].re;
+        acc[5] += x[1].im * y[1].im;
+        acc[6] += x[1].re * y[1].im;
+        acc[7] += x[1].im * y[1].re;
+    }
+    for (x, y) in rest_a.iter().zip(rest_b) {
+        acc[0] += x.re * y.re;
+        acc[1] += x.im * y.im;
+        acc[2] += x.re * y.im;
+        acc[3] += x.im * y.re;
+    }
+    Complex::new((acc[0] + acc[4]) - (acc[1] + acc[5]), (acc[2] + acc[6]) + (acc[3] + acc[7]))
 }
 
 /// The factors `L` (unit lower, by rows) and `U` (by columns) of [`ComplexProfile::lu`].
@@ -605,6 +632,34 @@ impl ComplexProfileLu {
 }
 
 impl SymmetricProfile {
+    /// `(A x, B x)` for a complex `x` and a matrix `B` of the same envelope, in one pass over both
+    /// (`None` for another envelope): the mass and stiffness products of a full-mode step.
+    pub fn mul_complex_pair(&self, other: &SymmetricProfile, x: &DVector<Complex<f64>>) -> Option<(DVector<Complex<f64>>, DVector<Complex<f64>>)> {
+        if self.first != other.first {
+            return None;
+        }
+        let n = self.order();
+        let zero = Complex::new(0.0, 0.0);
+        let (mut ya, mut yb) = (DVector::from_element(n, zero), DVector::from_element(n, zero));
+        let (xs, ysa, ysb) = (x.as_slice(), ya.as_mut_slice(), yb.as_mut_slice());
+        for i in 0..n {
+            let f = self.first[i];
+            let (ra, rb) = (self.row(i), other.row(i));
+            let xi = xs[i];
+            let (mut acc_a, mut acc_b) = (zero, zero);
+            for k in 0..i - f {
+                let (a, b, xj) = (ra[k], rb[k], xs[f + k]);
+                acc_a += xj * a;
+                acc_b += xj * b;
+                ysa[f + k] += xi * a;
+                ysb[f + k] += xi * b;
+            }
+            ysa[i] += acc_a + xi * ra[i - f];
+            ysb[i] += acc_b + xi * rb[i - f];
+        }
+        Some((ya, yb))
+    }
+
     /// `A x` for a complex `x` (real and imaginary parts apart).
     pub fn mul_complex(&self, x: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
         let (re, im) = (self.mul_vector(&x.map(|c| c.re)), self.mul_vector(&x.map(|c| c.im)));
@@ -700,6 +755,11 @@ mod tests {
         assert!((&dense * &x - &b).norm() < TOL * b.norm());
         let y = lu.solve_adjoint(&b).unwrap();
         assert!((dense.adjoint() * &y - &b).norm() < TOL * b.norm());
+        // The one-pass pair of real products on a complex vector, as two separate products.
+        let twice = pattern.add_scaled(1.0, &pattern).unwrap();
+        let (pa, pb) = pattern.mul_complex_pair(&twice, &b).unwrap();
+        assert!((&pa - pattern.mul_complex(&b)).norm() < TOL * pa.norm() && (&pb - &pa * Complex::new(2.0, 0.0)).norm() < TOL * pb.norm());
+        assert!(pattern.mul_complex_pair(&SymmetricProfile::with_entries(n, []), &b).is_none());
         // Memory: twice the real envelope (less the diagonal), far below n^2.
         assert_eq!(a.stored(), 2 * pattern.stored() - n);
     }
