@@ -169,14 +169,14 @@ export function estimateCost(model) {
 /**
  * Full-mode of a whole bridge (towers and stays, issue 22): scaled from the one bridge measured,
  * `kap-shui-mun` (1539 unknowns, 100 sections, 176 stays; docs/performance.md "Full-mode flutter
- * of whole bridges"): 1.1 s native for its 19 wind speeds below flutter, so ~0.06 s a speed,
- * times 1.5 for Chromium, with the profile LU's cost growing as the square of the sections
+ * of whole bridges"): 2.9 s in Chromium for its 19 wind speeds below flutter (the browser
+ * bench; 1.1 s native), so ~0.15 s a speed, with the profile LU's cost growing as the square of the sections
  * (band plus border); 24 MB above the multi-mode run's memory, growing alike. A rough figure:
  * near flutter a speed costs more factorisations (the extended study 350 to 550 m/s: see there).
  */
 function bridgeFullCost(model, speeds) {
   const grow = (Number(model.mesh?.sections ?? fields.defaultValue('mesh.sections')) / 100) ** 2;
-  return { unknowns: null, bridge: true, seconds: 0.09 * speeds * grow, megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6 };
+  return { unknowns: null, bridge: true, seconds: 0.15 * speeds * grow, megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6 };
 }
 /** The wasm instance before a run (code, data, stack), measured after a 1 x 1 run: 1.5 MB. */
 const INSTANCE_BYTES = 1.5e6;
