@@ -108,3 +108,42 @@ fn kap_shui_mun_full_mode_divergence_is_found_beside_multi_mode() {
     let multi = run(&with("multi_mode", None, study)).flutter.divergence_wind_speed.expect("multi-mode divergence");
     assert!((full / multi - 1.0).abs() < DIVERGENCE_AGREEMENT, "full-mode {full} against multi-mode {multi} m/s");
 }
+
+/// Issue 22's adaptive full-mode sweep on the whole bridge (`analysis.steps = "adaptive"`), the
+/// suggested study 350 to 550 m/s on its 5 m/s grid: the same critical speed as the grid sweep to
+/// [`ADAPTIVE_SAME_CRITICAL`] (both refine the same crossing), so its agreement with the many-mode
+/// multi-mode run holds as the grid's does; fewer speeds solved, each a grid speed, the range's
+/// ends among them, and every point equal to the grid's at the same speed to
+/// [`ADAPTIVE_SAME_POINT`]. Measured: 27 of 41 speeds, U_F 417.87100681427 m/s on both (1.5e-13).
+#[test]
+fn kap_shui_mun_adaptive_full_mode_study_finds_the_grid_s_flutter_on_fewer_speeds() {
+    /// Issue 22's requirement.
+    const ADAPTIVE_SAME_CRITICAL: f64 = 1e-6;
+    /// Points of one root converged from different predictions: within the iteration's
+    /// convergence (`NEAR_DEFECTIVE_TOLERANCE` 1e-7 at worst, near the heave branch's loss).
+    const ADAPTIVE_SAME_POINT: f64 = 1e-7;
+    let study = Some((350.0, 550.0, 5.0));
+    let grid = run(&with("full_mode", None, study));
+    let mut v = with("full_mode", None, study);
+    v["analysis"]["steps"] = json!("adaptive");
+    let adaptive = run(&v);
+    let (ug, ua) = (grid.flutter.critical_wind_speed.unwrap(), adaptive.flutter.critical_wind_speed.unwrap());
+    assert!((ua / ug - 1.0).abs() < ADAPTIVE_SAME_CRITICAL, "U_F {ua} adaptive against {ug} on the grid");
+    assert_eq!(adaptive.flutter.critical_source, grid.flutter.critical_source);
+    assert_eq!(adaptive.flutter.critical_branch, grid.flutter.critical_branch);
+    let fg = grid.flutter.critical_frequency_hz.unwrap();
+    assert!((adaptive.flutter.critical_frequency_hz.unwrap() / fg - 1.0).abs() < ADAPTIVE_SAME_CRITICAL);
+    for (bg, ba) in grid.flutter.branches.iter().zip(&adaptive.flutter.branches) {
+        assert!(ba.wind_speed.len() < bg.wind_speed.len(), "mode {}: {} speeds solved of {}", ba.mode, ba.wind_speed.len(), bg.wind_speed.len());
+        assert_eq!((ba.wind_speed.first(), ba.wind_speed.last()), (Some(&350.0), Some(&550.0)));
+        for (i, u) in ba.wind_speed.iter().enumerate() {
+            let k = bg.wind_speed.iter().position(|s| s == u).expect("an adaptive speed is a grid speed");
+            match (bg.frequency_hz[k], ba.frequency_hz[i]) {
+                (Some(g), Some(a)) => assert!((a / g - 1.0).abs() < ADAPTIVE_SAME_POINT, "mode {} at {u} m/s: {a} against {g} Hz", ba.mode),
+                (None, None) => {}
+                (g, a) => panic!("mode {} at {u} m/s: grid {g:?}, adaptive {a:?}", ba.mode),
+            }
+        }
+    }
+    assert!(adaptive.warnings.iter().any(|w| w.contains("requested wind speeds solved")), "{:?}", adaptive.warnings);
+}

@@ -532,4 +532,70 @@ mod tests {
         }
         assert_eq!(a.warnings, b.warnings);
     }
+
+    /// Issue 22: the full-mode sweep's cost independent of the requested grid. The paper's plate
+    /// (`seed-plate-full`, 2 x 10, 1 to 150 m/s on its 1 m/s grid) swept on every grid speed and
+    /// with adaptive steps: the same critical speed to [`SAME_CRITICAL`] (both refine the same
+    /// crossing by regula falsi, `SPEED_TOLERANCE`), the same critical frequency, the same
+    /// source; every adaptive point equal to the grid's point at the same speed to
+    /// [`SAME_POINT`], with points at the same speeds on both or neither; and the adaptive sweep
+    /// at most [`COST_FRACTION`] of the grid's factorisations. Measured: the grid 311
+    /// factorisations (1317 steps) over 150 speeds, adaptive 69 (707 steps) over 79 speeds; U_F
+    /// 112.0915863565 m/s both, equal to 3e-15; the points to 3.6e-9.
+    #[test]
+    fn the_adaptive_full_mode_sweep_costs_a_fraction_of_the_1_m_s_grid_for_the_same_critical_speed() {
+        /// Issue 22's requirement.
+        const SAME_CRITICAL: f64 = 1e-6;
+        /// Two converged points of the same root from different predictions: each within the
+        /// iteration's convergence of the root (`EIGEN_TOLERANCE` 1e-10 where it converges
+        /// quadratically, `NEAR_DEFECTIVE_TOLERANCE` 1e-7 near the heave branch's branch point
+        /// at 78 m/s, where the largest difference, 3.6e-9, is measured): 1e-7.
+        const SAME_POINT: f64 = 1e-7;
+        /// Under a third of the grid's factorisations (measured: 69 / 311 = 0.22).
+        const COST_FRACTION: f64 = 1.0 / 3.0;
+        let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
+        assert_eq!((model.wind_speed.from, model.wind_speed.to, model.wind_speed.step), (1.0, 150.0, 1.0));
+        let setup = deck_setup(&model).unwrap();
+        let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
+        let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
+        let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used).unwrap();
+        let forces = || Forces::new(&model, deck_reference(&setup.kinematics, setup.deck.width())).unwrap();
+        let system = FullSystem::new(forces(), &setup.deck, &load, rayleigh);
+        let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
+        let speeds = flutter::wind_speeds(1.0, 150.0, 1.0);
+        let grid = flutter::sweep(&system, &starts, &speeds, &mut |_| true);
+        let adaptive = flutter::sweep_adaptive(&system, &starts, &speeds, &mut |_| true);
+        let (cg, ca) = (grid.critical.as_ref().unwrap(), adaptive.critical.as_ref().unwrap());
+        assert_eq!((cg.source, ca.source), (flutter::CriticalSource::Refined, flutter::CriticalSource::Refined));
+        assert_eq!(cg.branch, ca.branch);
+        assert!((ca.wind_speed / cg.wind_speed - 1.0).abs() < SAME_CRITICAL, "U_F {} adaptive against {} on the grid", ca.wind_speed, cg.wind_speed);
+        assert!((ca.point.eigenvalue - cg.point.eigenvalue).norm() < SAME_CRITICAL * cg.point.eigenvalue.norm());
+        assert!(
+            (adaptive.factorisations as f64) <= COST_FRACTION * grid.factorisations as f64,
+            "adaptive {} factorisations over {} speeds, the grid {} over {}",
+            adaptive.factorisations,
+            adaptive.wind_speeds.len(),
+            grid.factorisations,
+            grid.wind_speeds.len()
+        );
+        assert_eq!(adaptive.wind_speeds.first(), Some(&1.0));
+        assert_eq!(adaptive.wind_speeds.last(), Some(&150.0));
+        for (bg, ba) in grid.branches.iter().zip(&adaptive.branches) {
+            assert_eq!(ba.points.len(), adaptive.wind_speeds.len());
+            for (pa, u) in ba.points.iter().zip(&adaptive.wind_speeds) {
+                let k = speeds.iter().position(|s| s == u).expect("an adaptive speed is a grid speed");
+                match (&bg.points[k], pa) {
+                    (Some(pg), Some(pa)) => assert!(
+                        (pa.eigenvalue - pg.eigenvalue).norm() < SAME_POINT * pg.eigenvalue.norm(),
+                        "mode {} at {u} m/s: {} adaptive against {}",
+                        bg.mode,
+                        pa.eigenvalue,
+                        pg.eigenvalue
+                    ),
+                    (None, None) => {}
+                    (g, a) => panic!("mode {} at {u} m/s: grid {:?}, adaptive {:?}", bg.mode, g.is_some(), a.is_some()),
+                }
+            }
+        }
+    }
 }

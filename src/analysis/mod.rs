@@ -694,6 +694,21 @@ pub fn modal_damping(model: &Model, modes: &[Mode], used: &[&Mode]) -> Result<Ve
     }
 }
 
+/// The sweep over `speeds` as `analysis.steps` asks: every grid speed, or adaptive steps
+/// ([`flutter::sweep_adaptive`]).
+fn sweep_of(
+    model: &Model,
+    system: &dyn flutter::Aeroelastic,
+    starts: &[BranchStart],
+    speeds: &[f64],
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> flutter::Sweep {
+    match model.analysis.steps.unwrap_or_default() {
+        crate::model::Steps::Grid => flutter::sweep(system, starts, speeds, progress),
+        crate::model::Steps::Adaptive => flutter::sweep_adaptive(system, starts, speeds, progress),
+    }
+}
+
 /// Where the branch of natural mode `mode` starts, with the starting vector `vector` in the
 /// system's coordinates.
 fn branch_start(mode: &Mode, vector: DVector<f64>) -> BranchStart {
@@ -727,7 +742,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
     };
     let (divergence, divergence_note) = table_divergence(model, divergence.filter(|u| *u <= model.wind_speed.to))?;
     let sweep = match model.analysis.method {
-        Method::MultiMode => flutter::sweep(&modal, &modal_starts(&used), speeds, progress),
+        Method::MultiMode => sweep_of(model, &modal, &modal_starts(&used), speeds, progress),
         Method::FullMode => {
             let rayleigh = run_rayleigh(model.damping_ratio, modes, &used)?;
             let full = FullSystem::new(forces, deck, &load, rayleigh);
@@ -736,7 +751,7 @@ fn run_deck(model: &Model, speeds: &[f64], progress: &mut dyn FnMut(f64) -> bool
                 None => full,
             };
             let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
-            flutter::sweep(&full, &starts, speeds, progress)
+            sweep_of(model, &full, &starts, speeds, progress)
         }
     };
     let mut warnings = chosen_warnings.clone();

@@ -211,7 +211,7 @@ pub(super) fn run_modal(model: &Model, m: &ModalModel, speeds: &[f64], progress:
             branch_start(&modes[k - 1], e)
         })
         .collect();
-    let sweep = flutter::sweep(&system, &starts, speeds, progress);
+    let sweep = sweep_of(model, &system, &starts, speeds, progress);
     let mut warnings: Vec<String> = sweep.warnings.clone();
     let widths = m.element_widths();
     let (narrowest, widest) = widths.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &w| (a.min(w), b.max(w)));

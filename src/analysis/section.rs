@@ -113,7 +113,7 @@ pub(super) fn run_section(
     let modes = section_modes(section)?;
     let sys = SectionSystem::new(model, section)?;
     let starts: Vec<BranchStart> = modes.iter().map(|m| branch_start(m, m.vector.clone())).collect();
-    let sweep = flutter::sweep(&sys, &starts, speeds, progress);
+    let sweep = sweep_of(model, &sys, &starts, speeds, progress);
     let mut warnings = sweep.warnings.clone();
     warnings.extend(table_coverage(model, &sweep, section.width));
     let (unit, _) = sys.aero(1.0, STATIC_REDUCED_FREQUENCY)?;

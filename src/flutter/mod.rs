@@ -72,7 +72,7 @@ pub use pencil::{DensePencil, Factor, Pencil, Unfactored};
 pub use point::{
     mac, residual, solve_point, solve_point_with, BranchStart, Point, PointFailure, Shift, LOST_FREQUENCY, RESIDUAL_TOLERANCE,
 };
-pub use sweep::{sweep, wind_speeds, Branch, Critical, CriticalSource, Sweep};
+pub use sweep::{sweep, sweep_adaptive, wind_speeds, ADAPTIVE_MAX_STEP, ADAPTIVE_TOLERANCE, Branch, Critical, CriticalSource, Sweep};
 
 use nalgebra::{Complex, DMatrix, DVector};
 

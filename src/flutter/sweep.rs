@@ -106,9 +106,12 @@ struct Track {
     /// from (see [`Resumption`]); `None` while the branch is followed continuously.
     resumption: Option<Resumption>,
     shift: Shift,
+    /// Adaptive steps ([`sweep_adaptive`]): what the step control needs of the branch.
+    adaptive: Option<AdaptiveTrack>,
 }
 
 /// How a branch's latest point resumed it after wind speeds without a point.
+#[derive(Clone)]
 struct Resumption {
     /// The wind speed of the point it resumed from [m/s] (NaN: its natural mode, no point yet).
     since: f64,
@@ -145,6 +148,7 @@ impl Continuity {
 /// One loss of a branch's root: after its own point at `since` [m/s] (NaN: it never had one), for
 /// `reason`, the wind speed where it was found again, if it was, and the latest seek that did not
 /// find it (wind speed, why).
+#[derive(Clone)]
 struct Loss {
     since: f64,
     reason: LossReason,
@@ -153,6 +157,7 @@ struct Loss {
 }
 
 /// Why a branch lost its root.
+#[derive(Clone)]
 enum LossReason {
     /// Its iteration lost the frequency at this wind speed [m/s]: two roots met on the real axis.
     NonOscillatory(f64),
@@ -170,15 +175,28 @@ impl Track {
             losses: Vec::new(),
             resumption: None,
             shift: Shift::default(),
+            adaptive: None,
         }
     }
 
     /// Solve the branch at wind speed `u` from where it stands and record the point (or `None`).
     fn advance(&mut self, system: &dyn Aeroelastic, start: &BranchStart, u: f64) {
+        let mut predicted = None;
         let result = match &self.state {
             State::Lost { wind_speed, point } => {
                 let (since, last) = (*wind_speed, point.clone());
+                if let Some(a) = self.adaptive.as_mut() {
+                    a.error = None;
+                    if a.wait > 0 {
+                        a.wait -= 1;
+                        self.branch.points.push(None);
+                        return;
+                    }
+                }
                 self.seek(system, since, last, u);
+                if let (Some(a), State::Lost { .. }) = (self.adaptive.as_mut(), &self.state) {
+                    a.missed();
+                }
                 return;
             }
             State::Fresh => {
@@ -187,9 +205,18 @@ impl Track {
                 solve_point_with(system, u, lambda, &z, &mut self.shift).map(|p| (p, false))
             }
             State::Tracking { wind_speed, point, previous } => {
+                if let Some(a) = self.adaptive.as_ref() {
+                    predicted = a.predict(system, *wind_speed, point, previous, u);
+                }
                 continue_branch(system, *wind_speed, point, previous, u, &mut self.shift)
             }
         };
+        if let Some(a) = self.adaptive.as_mut() {
+            a.error = match (&result, predicted) {
+                (Ok((p, _)), Some(l)) => Some((p.eigenvalue - l).norm() / p.eigenvalue.norm()),
+                _ => None,
+            };
+        }
         // After wind speeds without a converged point the branch may resume only where its
         // continuity is certain: else it has found some other root, and it ends.
         let resumed = matches!(self.branch.points.last(), Some(None));
@@ -301,12 +328,18 @@ impl Track {
         self.state = State::Lost { wind_speed: since, point: before };
         match self.losses.last_mut() {
             Some(loss) if loss.found == Some(u) => {
+                if let Some(a) = self.adaptive.as_mut() {
+                    a.missed();
+                }
                 loss.found = None;
                 loss.missed = Some((u, format!("the root found there is mode {other}'s branch's")));
             }
             _ => {
                 let reason = LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found the root of mode {other}'s branch"));
-                self.losses.push(Loss { since, reason, found: None, missed: None })
+                self.losses.push(Loss { since, reason, found: None, missed: None });
+                if let Some(a) = self.adaptive.as_mut() {
+                    a.lost();
+                }
             }
         }
     }
@@ -323,6 +356,9 @@ impl Track {
         self.resumption = None;
         self.state = State::Lost { wind_speed: since, point };
         self.losses.push(Loss { since, reason, found: None, missed: None });
+        if let Some(a) = self.adaptive.as_mut() {
+            a.lost();
+        }
     }
 
     /// What went wrong on this branch, in words: where it turned non-oscillatory, where it had no
@@ -330,16 +366,18 @@ impl Track {
     fn warnings(&self) -> Vec<String> {
         let mode = self.branch.mode;
         let mut out = Vec::new();
+        let sought = match self.adaptive {
+            None => "it was sought at every later wind speed",
+            Some(_) => "it was sought again at solved wind speeds 1, 2, 4, 8, ... apart",
+        };
         for loss in &self.losses {
             let again = match loss.found {
                 Some(f) => format!(
                     "it is found again at U = {f:.3} m/s (mass-weighted MAC with its last own point at least {CONTINUITY_MAC})"
                 ),
                 None => match &loss.missed {
-                    Some((u, why)) => format!(
-                        "it was sought at every later wind speed and not found again (the last seek, at U = {u:.3} m/s: {why})"
-                    ),
-                    None => "it was sought at every later wind speed and not found again".into(),
+                    Some((u, why)) => format!("{sought} and not found again (the last seek, at U = {u:.3} m/s: {why})"),
+                    None => format!("{sought} and not found again"),
                 },
             };
             out.push(match &loss.reason {
@@ -443,6 +481,19 @@ pub fn sweep(
             break;
         }
     }
+    let speeds_done = speeds[..tracks.first().map_or(0, |t| t.branch.points.len())].to_vec();
+    finish(system, tracks, merged, speeds_done, cancelled)
+}
+
+/// The sweep's result from its tracks at the wind speeds `speeds_done`: the warnings, the
+/// critical point (unless cancelled) and the work counters.
+fn finish(
+    system: &dyn Aeroelastic,
+    tracks: Vec<Track>,
+    merged: Vec<((usize, usize), f64, usize)>,
+    speeds_done: Vec<f64>,
+    cancelled: bool,
+) -> Sweep {
     let mut warnings: Vec<String> = tracks.iter().flat_map(Track::warnings).collect();
     for ((a, b), u, count) in merged {
         warnings.push(format!(
@@ -452,7 +503,6 @@ pub fn sweep(
     }
     let non_oscillatory: Vec<Vec<f64>> = tracks.iter().map(Track::non_oscillatory_after).collect();
     let (branches, mut shifts): (Vec<Branch>, Vec<Shift>) = tracks.into_iter().map(|t| (t.branch, t.shift)).unzip();
-    let speeds_done = speeds[..branches.first().map_or(0, |b| b.points.len())].to_vec();
     let critical =
         if cancelled { None } else { find_critical(system, &branches, &non_oscillatory, &speeds_done, &mut warnings, &mut shifts) };
     let factorisations = shifts.iter().map(|s| s.factorisations).sum();
@@ -543,4 +593,189 @@ fn predict(nodes: &[(f64, Point)], target: f64, reuse: bool) -> (Complex<f64>, D
     } else {
         (base.eigenvalue, base.vector.clone())
     }
+}
+
+// ---- Adaptive steps (issue 22): the sweep's cost independent of the requested grid ----
+
+/// Largest relative error `|lambda - lambda_p| / |lambda|` of a branch's eigenvalue predicted by
+/// [`predict`] (quadratic extrapolation from its last three solved speeds, linear from two)
+/// against the one converged, for which a step of more than one grid speed is accepted by
+/// [`sweep_adaptive`]. Above it the step is refused and halved; below an eighth of it (the
+/// predictor's error goes as h^3) the next step doubles. 1e-3: the extrapolation's error on the
+/// paper's plate is 2e-5 h^3 (h in m/s) on the heave branch near its branch point
+/// (docs/performance.md), so there the step stays at about 3 m/s, while smooth stretches grow
+/// towards the largest step allowed by [`ADAPTIVE_MAX_STEP`].
+pub const ADAPTIVE_TOLERANCE: f64 = 1e-3;
+
+/// Largest step of [`sweep_adaptive`] relative to the wind speed it starts from: 0.25, so that
+/// the reduced frequency `K = B omega / U` moves by at most about a fifth between solved speeds
+/// (the aerodynamic derivatives are read along `K`, and a table's kinks are met within a few
+/// steps); the predictor's error decides below that.
+pub const ADAPTIVE_MAX_STEP: f64 = 0.25;
+
+/// A branch's state for the step control of [`sweep_adaptive`].
+#[derive(Clone, Copy)]
+struct AdaptiveTrack {
+    /// The relative error of the latest point's predicted eigenvalue (`None`: no prediction,
+    /// fewer than two earlier points, or no point).
+    error: Option<f64>,
+    /// Solved wind speeds to pass before the lost branch is sought again.
+    wait: usize,
+    /// Solved wind speeds between the lost branch's seeks: 1, 2, 4, ...
+    interval: usize,
+}
+
+impl AdaptiveTrack {
+    /// The eigenvalue at `u` predicted from the point at `u0` and the ones before it (as
+    /// [`continue_branch`] predicts it), when there is at least one before.
+    fn predict(&self, system: &dyn Aeroelastic, u0: f64, p0: &Point, earlier: &[(f64, Point)], u: f64) -> Option<Complex<f64>> {
+        if earlier.is_empty() {
+            return None;
+        }
+        let mut nodes: Vec<(f64, Point)> = earlier.iter().rev().take(2).rev().cloned().collect();
+        nodes.push((u0, p0.clone()));
+        Some(predict(&nodes, u, system.reuse_factors()).0)
+    }
+
+    /// The branch has just lost its root: seek it at the next solved speed.
+    fn lost(&mut self) {
+        self.wait = 0;
+        self.interval = 1;
+    }
+
+    /// A seek missed: the next one after twice as many solved speeds.
+    fn missed(&mut self) {
+        self.interval *= 2;
+        self.wait = self.interval - 1;
+    }
+}
+
+/// What a track was before a trial step of [`sweep_adaptive`], to go back to when it is refused.
+struct Saved {
+    points: usize,
+    had_point: bool,
+    state: State,
+    failures: usize,
+    uncertain: usize,
+    losses: Vec<Loss>,
+    resumption: Option<Resumption>,
+    adaptive: Option<AdaptiveTrack>,
+}
+
+impl Track {
+    fn save(&self) -> Saved {
+        Saved {
+            points: self.branch.points.len(),
+            had_point: matches!(self.branch.points.last(), Some(Some(_))),
+            state: self.state.clone(),
+            failures: self.failures.len(),
+            uncertain: self.uncertain.len(),
+            losses: self.losses.clone(),
+            resumption: self.resumption.clone(),
+            adaptive: self.adaptive,
+        }
+    }
+
+    /// Whether the step since `saved` changed how the branch stands: it gained or lost its point,
+    /// failed, lost continuity certainty, or lost or found its root.
+    fn changed_since(&self, saved: &Saved) -> bool {
+        let has_point = matches!(self.branch.points.last(), Some(Some(_)));
+        let found = |l: &[Loss]| l.last().map(|l| l.found);
+        (saved.points > 0 && has_point != saved.had_point)
+            || self.failures.len() > saved.failures
+            || self.uncertain.len() > saved.uncertain
+            || self.losses.len() != saved.losses.len()
+            || found(&self.losses) != found(&saved.losses)
+    }
+
+    /// Go back to `saved` (the kept factorisation and the work counters stay: the work was done).
+    fn restore(&mut self, saved: Saved) {
+        self.branch.points.truncate(saved.points);
+        self.state = saved.state;
+        self.failures.truncate(saved.failures);
+        self.uncertain.truncate(saved.uncertain);
+        self.losses = saved.losses;
+        self.resumption = saved.resumption;
+        self.adaptive = saved.adaptive;
+    }
+}
+
+/// As [`sweep`], solving only some of the wind speeds `speeds` (a grid, increasing), chosen so
+/// that the cost does not grow with the grid's fineness: from the last solved speed the next one
+/// is `jump` grid speeds on (1 at the start). A step of more than one grid speed is refused (every
+/// branch put back as it was, the step halved) when a branch's converged eigenvalue is further
+/// than [`ADAPTIVE_TOLERANCE`] from its prediction, or when any branch changes how it stands
+/// (gains or loses its point, fails, finds or loses its root): so each such event is located on
+/// the grid's own speed, as the grid sweep locates it. An accepted step with every prediction
+/// within an eighth of the tolerance doubles the jump, up to [`ADAPTIVE_MAX_STEP`] of the wind
+/// speed. The last speed of the grid is always solved.
+///
+/// The branches are reported at the speeds solved (`Sweep::wind_speeds`), each point converged
+/// there as in [`sweep`]; a crossing of the decrement between two solved speeds is refined by the
+/// same regula falsi ([`find_critical`]), so U_F does not depend on the grid. A lost branch is
+/// sought again at solved speeds 1, 2, 4, ... apart after its loss, not at every one.
+pub fn sweep_adaptive(
+    system: &dyn Aeroelastic,
+    starts: &[BranchStart],
+    speeds: &[f64],
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Sweep {
+    let mut tracks: Vec<Track> = starts
+        .iter()
+        .map(|s| Track { adaptive: Some(AdaptiveTrack { error: None, wait: 0, interval: 1 }), ..Track::new(s) })
+        .collect();
+    let mut merged: Vec<((usize, usize), f64, usize)> = Vec::new();
+    let mut solved: Vec<f64> = Vec::new();
+    let mut last: Option<usize> = None;
+    let mut jump = 1usize;
+    let mut cancelled = false;
+    let n = speeds.len();
+    loop {
+        let next = match last {
+            None if n == 0 => break,
+            None => 0,
+            Some(i) if i + 1 >= n => break,
+            Some(i) => {
+                // At most ADAPTIVE_MAX_STEP of the speed, and never less than one grid speed.
+                let mut j = jump.min(n - 1 - i);
+                while j > 1 && speeds[i + j] - speeds[i] > ADAPTIVE_MAX_STEP * speeds[i] {
+                    j -= 1;
+                }
+                i + j
+            }
+        };
+        let span = last.map_or(0, |i| next - i);
+        let u = speeds[next];
+        let saved: Vec<Saved> = tracks.iter().map(Track::save).collect();
+        let saved_merged = merged.clone();
+        for (track, start) in tracks.iter_mut().zip(starts) {
+            track.advance(system, start, u);
+        }
+        resolve_merges(system, &mut tracks, u, &mut merged);
+        let worst = tracks.iter().filter_map(|t| t.adaptive.and_then(|a| a.error)).fold(None, |w: Option<f64>, e| Some(w.map_or(e, |w| w.max(e))));
+        let changed = tracks.iter().zip(&saved).any(|(t, s)| t.changed_since(s));
+        if span > 1 && (changed || worst.is_some_and(|e| !(e <= ADAPTIVE_TOLERANCE))) {
+            for (track, s) in tracks.iter_mut().zip(saved) {
+                track.restore(s);
+            }
+            merged = saved_merged;
+            jump = span / 2;
+            continue;
+        }
+        solved.push(u);
+        last = Some(next);
+        jump = if worst.is_none_or(|e| e <= ADAPTIVE_TOLERANCE / 8.0) { 2 * span.max(1) } else { span.max(1) };
+        if !progress((next + 1) as f64 / n as f64) {
+            cancelled = true;
+            break;
+        }
+    }
+    let mut out = finish(system, tracks, merged, solved, cancelled);
+    // A routine message (a note, where the result has notes).
+    out.warnings.push(format!(
+        "adaptive steps (analysis.steps = \"adaptive\"): {} of the {n} requested wind speeds solved; the branches are \
+         reported at the speeds solved",
+        out.wind_speeds.len()
+    ));
+    out
 }

@@ -193,6 +193,27 @@ pub struct Analysis {
     /// Cut-off frequency for the default mode choice f_cut [Hz]; default: the first torsion frequency.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cutoff_hz: Option<f64>,
+    /// Which wind speeds the sweep solves: every one of the grid (the default) or an adaptive
+    /// choice among them ([`Steps`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steps: Option<Steps>,
+}
+
+/// Which of the requested wind speeds (`wind_speed.from`, `to`, `step`) the sweep solves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Steps {
+    /// Every wind speed of the grid.
+    #[default]
+    Grid,
+    /// Grid speeds chosen by the predictor's error (`flutter::sweep_adaptive`): the step grows
+    /// where the eigenvalues extrapolate well and shrinks to the grid's where they do not; the
+    /// branches are reported at the speeds solved, the critical speed refined as on the grid.
+    Adaptive,
+}
+
+impl fields::Choice for Steps {
+    const ALL: &'static [Steps] = &[Steps::Grid, Steps::Adaptive];
 }
 
 /// Wind speeds of the sweep U [m/s]: from, to, step.

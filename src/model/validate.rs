@@ -487,10 +487,11 @@ fn walk(value: &Value, limits: &Limits) -> Walked {
     w.choice::<AeroLoad>("aero_load", root.get("aero_load"));
     if let Some(a) = group("analysis") {
         let mut f = numeric("analysis");
-        f.extend([("method", Any, false), ("modes", CountList, false), ("damping", Any, false)]);
+        f.extend([("method", Any, false), ("modes", CountList, false), ("damping", Any, false), ("steps", Any, false)]);
         w.object("analysis", a, &f);
         w.choice::<Method>("analysis.method", a.get("method"));
         w.choice::<crate::model::Damping>("analysis.damping", a.get("damping"));
+        w.choice::<crate::model::Steps>("analysis.steps", a.get("steps"));
     }
     if let Some(s) = group("wind_speed") {
         w.wind_speed(s);
