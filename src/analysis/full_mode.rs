@@ -540,7 +540,7 @@ mod tests {
     /// source; every adaptive point equal to the grid's point at the same speed to
     /// [`SAME_POINT`], with points at the same speeds on both or neither; and the adaptive sweep
     /// at most [`COST_FRACTION`] of the grid's factorisations. Measured: the grid 311
-    /// factorisations (1317 steps) over 150 speeds, adaptive 69 (707 steps) over 79 speeds; U_F
+    /// factorisations (1317 steps) over 150 speeds, adaptive 53 (607 steps) over 79 speeds; U_F
     /// 112.0915863565 m/s both, equal to 3e-15; the points to 3.6e-9.
     #[test]
     fn the_adaptive_full_mode_sweep_costs_a_fraction_of_the_1_m_s_grid_for_the_same_critical_speed() {
@@ -551,7 +551,7 @@ mod tests {
         /// quadratically, `NEAR_DEFECTIVE_TOLERANCE` 1e-7 near the heave branch's branch point
         /// at 78 m/s, where the largest difference, 3.6e-9, is measured): 1e-7.
         const SAME_POINT: f64 = 1e-7;
-        /// Under a third of the grid's factorisations (measured: 69 / 311 = 0.22).
+        /// Under a third of the grid's factorisations (measured: 53 / 311 = 0.17).
         const COST_FRACTION: f64 = 1.0 / 3.0;
         let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
         assert_eq!((model.wind_speed.from, model.wind_speed.to, model.wind_speed.step), (1.0, 150.0, 1.0));

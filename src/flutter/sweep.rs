@@ -208,7 +208,7 @@ impl Track {
                 if let Some(a) = self.adaptive.as_ref() {
                     predicted = a.predict(system, *wind_speed, point, previous, u);
                 }
-                continue_branch(system, *wind_speed, point, previous, u, &mut self.shift)
+                continue_branch(system, *wind_speed, point, previous, u, &mut self.shift, self.adaptive.is_some())
             }
         };
         if let Some(a) = self.adaptive.as_mut() {
@@ -513,7 +513,11 @@ fn finish(
 /// Continue a branch from its last point at `u0` to wind speed `u`, halving the step when the
 /// eigenvector correlation drops below [`CONTINUITY_MAC`]. Returns the point and whether
 /// continuity stayed uncertain after [`MAX_HALVINGS`] halvings. `earlier`: up to two points
-/// before `u0`, oldest first.
+/// before `u0`, oldest first. `lost_ends`: an attempt that loses the frequency (the branch turns
+/// non-oscillatory, [`PointFailure::LostFrequency`]) ends the continuation at once, without the
+/// halvings (the adaptive sweep's own step control refuses and halves a step where a branch is
+/// lost, down to one grid speed; near a branch point each halving's solve costs a dozen
+/// factorisations).
 ///
 /// The eigenvalue is predicted by linear extrapolation from the last two points. A system that
 /// keeps factorisations predicts eigenvalue and (phase-aligned) eigenvector by quadratic
@@ -526,6 +530,7 @@ fn continue_branch(
     earlier: &[(f64, Point)],
     u: f64,
     shift: &mut Shift,
+    lost_ends: bool,
 ) -> Result<(Point, bool), PointFailure> {
     let reuse = system.reuse_factors();
     let mut nodes: Vec<(f64, Point)> = earlier.iter().rev().take(2).rev().cloned().collect();
@@ -537,6 +542,9 @@ fn continue_branch(
         let (predicted, start) = predict(&nodes, target, reuse);
         let base = &nodes[nodes.len() - 1].1;
         let attempt = solve_point_with(system, target, predicted, &start, shift);
+        if lost_ends && matches!(attempt, Err(PointFailure::LostFrequency)) {
+            return Err(PointFailure::LostFrequency);
+        }
         let ok = match &attempt {
             Ok(p) => mac(system, &p.vector, &base.vector).is_ok_and(|m| m >= CONTINUITY_MAC),
             Err(_) => false,
