@@ -611,7 +611,8 @@ fn predict(nodes: &[(f64, Point)], target: f64, reuse: bool) -> (Complex<f64>, D
 /// [`sweep_adaptive`]. Above it the step is refused and halved; below an eighth of it (the
 /// predictor's error goes as h^3) the next step doubles. 1e-3: the extrapolation's error on the
 /// paper's plate is 2e-5 h^3 (h in m/s) on the heave branch near its branch point
-/// (docs/performance.md), so there the step stays at about 3 m/s, while smooth stretches grow
+/// (docs/performance.md), where the step falls to the 1 m/s grid's (`seed-plate-full`: 79 of
+/// 150 speeds solved, 53 factorisations against the grid's 311), while smooth stretches grow
 /// towards the largest step allowed by [`ADAPTIVE_MAX_STEP`].
 pub const ADAPTIVE_TOLERANCE: f64 = 1e-3;
 
