@@ -551,8 +551,9 @@ mod tests {
         /// quadratically, `NEAR_DEFECTIVE_TOLERANCE` 1e-7 near the heave branch's branch point
         /// at 78 m/s, where the largest difference, 3.6e-9, is measured): 1e-7.
         const SAME_POINT: f64 = 1e-7;
-        /// Under a third of the grid's factorisations (measured: 53 / 311 = 0.17).
-        const COST_FRACTION: f64 = 1.0 / 3.0;
+        /// A fifth of the grid's factorisations (measured: 53 / 311 = 0.17; 69, 0.22, when a
+        /// continuation that loses its frequency still halves its step 8 times before it ends).
+        const COST_FRACTION: f64 = 0.2;
         let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
         assert_eq!((model.wind_speed.from, model.wind_speed.to, model.wind_speed.step), (1.0, 150.0, 1.0));
         let setup = deck_setup(&model).unwrap();

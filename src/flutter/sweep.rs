@@ -63,7 +63,8 @@ pub enum CriticalSource {
 /// Result of a sweep.
 #[derive(Clone, Debug)]
 pub struct Sweep {
-    /// Wind speeds U [m/s].
+    /// Wind speeds U [m/s] solved: every requested one reached ([`sweep`]), or those chosen by
+    /// [`sweep_adaptive`].
     pub wind_speeds: Vec<f64>,
     /// Branches, in the order of the starts.
     pub branches: Vec<Branch>,
