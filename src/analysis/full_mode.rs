@@ -16,11 +16,21 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::*;
 
+use crate::linalg::profile::{ComplexProfile, ProfileLuFailure};
+use crate::structure::bridge::BridgeModel;
+
 /// Deck on all unknowns (full-mode), in banded storage: `P(lambda) = lambda^2 M + lambda C + K` with
 /// `C = a M + b K_s - C_aer`, `K = K_s - K_aer` has the structural band plus the reach of the
 /// section load (knot-by-knot numbering keeps it close to that band), so a step costs a banded
 /// complex LU ([`crate::linalg::banded::ComplexBandLu`], `~ n kd^2`) or, with a kept factorisation,
 /// a banded solve (`~ n kd`); nothing of size `n x n` is formed.
+///
+/// A whole bridge (towers, piers, stays: [`crate::structure::bridge::BridgeModel`]) keeps the same
+/// equation on all the bridge's unknowns: `M`, `K_s` are its profile matrices (the deck's band
+/// plus a border of tower rows), the self-excited load acts on the deck's unknowns (the first),
+/// and `P` is factored on the profile's envelope widened by the load's reach
+/// ([`crate::linalg::profile::ComplexProfile`], LU without interchanges), so memory stays twice
+/// the complex profile.
 pub(super) struct FullSystem<'a> {
     /// The self-excited forces about the reference axis.
     pub(super) forces: Forces<'a>,
@@ -29,17 +39,33 @@ pub(super) struct FullSystem<'a> {
     pub(super) rayleigh: (f64, f64),
     /// The self-excited load on the unknowns, `G^T (S (x) A) G`.
     pub(super) load: &'a SectionLoad,
-    /// Sub- and superdiagonals of `P`.
+    /// Sub- and superdiagonals of `P` (a deck alone).
     pub(super) band: usize,
+    /// The whole bridge around the deck and the envelope of `P` on its unknowns, if there are towers.
+    pub(super) bridge: Option<(&'a BridgeModel, Vec<usize>)>,
 }
 
 impl<'a> FullSystem<'a> {
     pub(super) fn new(forces: Forces<'a>, deck: &'a DeckModel, load: &'a SectionLoad, rayleigh: (f64, f64)) -> Self {
         let band = deck.mass_band.half_bandwidth().max(deck.stiffness_band.half_bandwidth()).max(load.reach());
-        FullSystem { forces, deck, rayleigh, load, band }
+        FullSystem { forces, deck, rayleigh, load, band, bridge: None }
     }
 
-    /// `(yc, yk) -= (G(c) x, G(k) x)` for the section loads with 3x3 matrices `c` and `k`.
+    /// The system on a whole bridge's unknowns (type docs).
+    pub(super) fn with_bridge(mut self, whole: &'a BridgeModel) -> Self {
+        let mut first = ComplexProfile::envelope(&whole.mass, std::iter::empty());
+        self.load.entries(|i, j, _, _, w| {
+            let (row, column) = (i.max(j), i.min(j));
+            if w != 0.0 && column < first[row] {
+                first[row] = column;
+            }
+        });
+        self.bridge = Some((whole, first));
+        self
+    }
+
+    /// `(yc, yk) -= (G(c) x, G(k) x)` for the section loads with 3x3 matrices `c` and `k` (on the
+    /// deck's unknowns, the first of a bridge's).
     fn subtract_loads(
         &self,
         (c, k): (&Matrix3<f64>, &Matrix3<f64>),
@@ -47,14 +73,15 @@ impl<'a> FullSystem<'a> {
         (yc, yk): (&mut DVector<Complex<f64>>, &mut DVector<Complex<f64>>),
     ) {
         let (fc, fk) = self.load.apply_both((c, k), x);
-        *yc -= fc;
-        *yk -= fk;
+        let n = fc.len();
+        yc.rows_mut(0, n).zip_apply(&fc, |y, f| *y -= f);
+        yk.rows_mut(0, n).zip_apply(&fk, |y, f| *y -= f);
     }
 }
 
 impl Aeroelastic for FullSystem<'_> {
     fn dim(&self) -> usize {
-        self.deck.unknowns()
+        self.bridge.as_ref().map_or(self.deck.unknowns(), |(b, _)| b.unknowns())
     }
     fn width(&self) -> f64 {
         self.deck.width()
@@ -63,9 +90,18 @@ impl Aeroelastic for FullSystem<'_> {
     fn matrices(&self, wind_speed: f64, k: f64) -> Result<Matrices> {
         let (a, b) = self.rayleigh;
         let (ka, ca) = self.forces.matrices(self.width(), wind_speed, k)?;
-        let (mass, stiffness) = (self.deck.mass_dense(), self.deck.stiffness_dense());
-        let damping = &mass * a + &stiffness * b - self.load.matrix(&ca);
-        let stiffness = stiffness - self.load.matrix(&ka);
+        let (mass, stiffness) = match &self.bridge {
+            None => (self.deck.mass_dense(), self.deck.stiffness_dense()),
+            Some((whole, _)) => {
+                let n = whole.unknowns();
+                (DMatrix::from_fn(n, n, |i, j| whole.mass.get(i, j)), DMatrix::from_fn(n, n, |i, j| whole.stiffness.get(i, j)))
+            }
+        };
+        let m = self.load.unknowns();
+        let mut damping = &mass * a + &stiffness * b;
+        let mut stiffness = stiffness;
+        damping.view_mut((0, 0), (m, m)).zip_apply(&self.load.matrix(&ca), |d, l| *d -= l);
+        stiffness.view_mut((0, 0), (m, m)).zip_apply(&self.load.matrix(&ka), |d, l| *d -= l);
         Ok(Matrices { mass, damping, stiffness })
     }
     fn pencil(&self, wind_speed: f64, k: f64) -> Result<Box<dyn flutter::Pencil + '_>> {
@@ -92,9 +128,12 @@ impl Aeroelastic for FullSystem<'_> {
         true
     }
     /// The banded mass matrix on all unknowns (displacements and rotations weighted by their
-    /// inertia, so the MAC does not depend on their units).
+    /// inertia, so the MAC does not depend on their units); a bridge's profile mass.
     fn mass_product(&self, x: &DVector<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
-        Ok(self.deck.mass_band.mul_complex(x))
+        Ok(match &self.bridge {
+            None => self.deck.mass_band.mul_complex(x),
+            Some((whole, _)) => whole.mass.mul_complex(x),
+        })
     }
 }
 
@@ -107,13 +146,47 @@ pub(super) struct FullPencil<'a> {
     pub(super) damping: Matrix3<f64>,
 }
 
+impl FullPencil<'_> {
+    /// `P(lambda)` of a bridge on its envelope, factored without interchanges.
+    fn factor_bridge(
+        &self,
+        whole: &BridgeModel,
+        first: &[usize],
+        lambda: Complex<f64>,
+    ) -> std::result::Result<Box<dyn flutter::Factor>, flutter::Unfactored> {
+        let (a, b) = self.system.rayleigh;
+        let mut p = ComplexProfile::zeros(first.to_vec());
+        let one = Complex::new(1.0, 0.0);
+        // The envelope holds the bridge's and the load's pattern (`FullSystem::with_bridge`).
+        p.add_symmetric(&[(lambda * lambda + lambda * a, &whole.mass), (lambda * b + one, &whole.stiffness)])
+            .expect("P's envelope holds the bridge's");
+        self.system.load.entries(|i, j, alpha, beta, w| {
+            let (c, k) = (self.damping[(alpha, beta)], self.stiffness[(alpha, beta)]);
+            if w != 0.0 && (c != 0.0 || k != 0.0) {
+                p.add(i, j, -(lambda * (w * c) + w * k)).expect("P's envelope holds the load's pattern");
+            }
+        });
+        match p.lu() {
+            Ok(lu) => Ok(Box::new(lu)),
+            Err(ProfileLuFailure::ZeroPivot { row, .. }) => Err(flutter::Unfactored::ZeroPivot { row }),
+            Err(ProfileLuFailure::NonFinite { .. }) => Err(flutter::Unfactored::NonFinite),
+        }
+    }
+}
+
 impl flutter::Pencil for FullPencil<'_> {
     fn products(&self, x: &DVector<Complex<f64>>) -> [DVector<Complex<f64>>; 3] {
         let s = self.system;
         let (a, b) = s.rayleigh;
-        let (mx, ksx) = match s.deck.mass_band.mul_complex_pair(&s.deck.stiffness_band, x) {
-            Some(pair) => pair,
-            None => (s.deck.mass_band.mul_complex(x), s.deck.stiffness_band.mul_complex(x)),
+        let (mx, ksx) = match &s.bridge {
+            Some((whole, _)) => match whole.mass.mul_complex_pair(&whole.stiffness, x) {
+                Some(pair) => pair,
+                None => (whole.mass.mul_complex(x), whole.stiffness.mul_complex(x)),
+            },
+            None => match s.deck.mass_band.mul_complex_pair(&s.deck.stiffness_band, x) {
+                Some(pair) => pair,
+                None => (s.deck.mass_band.mul_complex(x), s.deck.stiffness_band.mul_complex(x)),
+            },
         };
         let mut cx = if a == 0.0 && b == 0.0 {
             DVector::from_element(x.len(), Complex::new(0.0, 0.0))
@@ -126,6 +199,9 @@ impl flutter::Pencil for FullPencil<'_> {
     }
     fn factor(&self, lambda: Complex<f64>) -> std::result::Result<Box<dyn flutter::Factor>, flutter::Unfactored> {
         let s = self.system;
+        if let Some((whole, first)) = &s.bridge {
+            return self.factor_bridge(whole, first, lambda);
+        }
         let (a, b) = s.rayleigh;
         let mut p = crate::linalg::banded::ComplexBand::zeros(s.dim(), s.band, s.band);
         let one = Complex::new(1.0, 0.0);
@@ -157,7 +233,11 @@ pub fn full_mode_matrices(model: &Model, wind_speed: f64, reduced_frequency: f64
     let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
     let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used)?;
     let forces = Forces::new(model, deck_reference(&setup.kinematics, setup.deck.width()))?;
-    FullSystem::new(forces, &setup.deck, &load, rayleigh).matrices(wind_speed, reduced_frequency)
+    let system = FullSystem::new(forces, &setup.deck, &load, rayleigh);
+    match &setup.bridge {
+        Some(whole) => system.with_bridge(whole).matrices(wind_speed, reduced_frequency),
+        None => system.matrices(wind_speed, reduced_frequency),
+    }
 }
 
 /// The anchor modes of a run's Rayleigh damping, lower frequency first: the first symmetric heave
@@ -280,15 +360,33 @@ const RELIEF_SHIFT: f64 = 1e-2;
 /// fixed point `x <- P (K_s + tau M)^-1 (P^T f + tau M x)`. An error when the stiffness cannot
 /// be factored (a deck so slender or so near a mechanism that `K_s` is singular to working
 /// precision without a rigid-body motion to deflate); the run then falls back to the chosen modes.
-pub(super) fn full_divergence_speed(forces: &Forces, deck: &DeckModel, load: &SectionLoad, modes: &[Mode]) -> Result<Option<f64>> {
-    let (a1, _) = forces.matrices(deck.deck.width, 1.0, STATIC_REDUCED_FREQUENCY)?;
+///
+/// A whole bridge (`whole`): `K_s` is the bridge's profile stiffness, which its towers and piers
+/// hold without rigid-body motion; its Cholesky factor ([`crate::linalg::profile`]) solves, the
+/// load acting on the deck's unknowns (the first).
+pub(super) fn full_divergence_speed(
+    forces: &Forces,
+    deck: &DeckModel,
+    whole: Option<&BridgeModel>,
+    load: &SectionLoad,
+    modes: &[Mode],
+) -> Result<Option<f64>> {
+    // The aerodynamic width of the run (a cross-section's extent or `deck.aero_width`), as the
+    // sweep's: not the flat plate's `deck.width` field.
+    let (a1, _) = forces.matrices(deck.width(), 1.0, STATIC_REDUCED_FREQUENCY)?;
     let largest = a1.amax();
     let columns: Vec<usize> = (0..3).filter(|&j| (0..3).any(|i| a1[(i, j)].abs() > STATIC_COLUMN * largest)).collect();
     if columns.is_empty() {
         return Ok(None);
     }
-    let rigid = crate::structure::modal::mass_orthonormal(deck, deck.rigid_body_modes()?)?;
-    let solve = static_solver(deck, &rigid, modes)?;
+    let rigid = match whole {
+        Some(_) => Vec::new(),
+        None => crate::structure::modal::mass_orthonormal(deck, deck.rigid_body_modes()?)?,
+    };
+    let solve = match whole {
+        Some(b) => bridge_static_solver(b)?,
+        None => static_solver(deck, &rigid, modes)?,
+    };
     let splines = load.splines();
     let order = columns.len() * splines;
     let mut q = DMatrix::zeros(order, order);
@@ -312,6 +410,18 @@ pub(super) fn full_divergence_speed(forces: &Forces, deck: &DeckModel, load: &Se
 
 /// A static solve `f -> x`.
 type StaticSolver<'a> = Box<dyn Fn(&DVector<f64>) -> DVector<f64> + 'a>;
+
+/// `f -> x` with `K_s x = f` on a bridge's unknowns, `f` on the deck's (the first): the bridge's
+/// profile Cholesky factor.
+fn bridge_static_solver(whole: &BridgeModel) -> Result<StaticSolver<'static>> {
+    let factor = whole.stiffness.cholesky()?;
+    let n = whole.unknowns();
+    Ok(Box::new(move |f| {
+        let mut padded = DVector::zeros(n);
+        padded.rows_mut(0, f.len()).copy_from(f);
+        factor.solve(&padded)
+    }))
+}
 
 /// `f -> x` with `K_s x = f` (a deck without rigid-body modes), or the inertia-relief response of
 /// [`full_divergence_speed`] (M-orthonormal rigid modes `rigid`).
@@ -372,5 +482,121 @@ mod tests {
         assert!(zero.contains("sum to 0") && zero.starts_with("Rayleigh damping"), "{zero}");
         let nan = rayleigh_coefficients(zeta, f64::NAN, 1.0).unwrap_err().to_string();
         assert!(nan.contains("not finite"), "{nan}");
+    }
+
+    /// Whether the bridge's profile LU, which factors `P(lambda)` without interchanges, is safe
+    /// for flutter: the paper's plate (`seed-plate-full`, 2 x 10, consistent load) swept
+    /// full-mode through the profile path (the deck as a "bridge" without towers, so the same
+    /// matrices on the same unknowns) and through the deck's band LU with partial pivoting
+    /// (LAPACK's `zgbtrf` scheme): the same critical speed and frequency, and every branch point
+    /// the same, to the iteration's convergence, with the same number of factorisations (44 each)
+    /// and the same warnings. Measured: U_F equal to 5e-15 relative, the points to 5e-13;
+    /// [`PIVOTING_AGREEMENT`] bounds both.
+    #[test]
+    fn the_profile_lu_without_interchanges_sweeps_as_the_pivoted_band_lu() {
+        /// The two factorisations differ in their interchanges and rounding; the points agree
+        /// to 5e-13 (measured), far inside their own convergence `KEPT_TOLERANCE` (3e-10):
+        /// 1e-10 bounds it, three times inside that.
+        const PIVOTING_AGREEMENT: f64 = 1e-10;
+        let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
+        let setup = deck_setup(&model).unwrap();
+        let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
+        let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
+        let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used).unwrap();
+        let forces = || Forces::new(&model, deck_reference(&setup.kinematics, setup.deck.width())).unwrap();
+        let alone = BridgeModel::build(&setup.deck, &[], &[], &|_| None).unwrap();
+        let band = FullSystem::new(forces(), &setup.deck, &load, rayleigh);
+        let profile = FullSystem::new(forces(), &setup.deck, &load, rayleigh).with_bridge(&alone);
+        let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
+        let speeds = flutter::wind_speeds(90.0, 130.0, 5.0);
+        let a = flutter::sweep(&band, &starts, &speeds, &mut |_| true);
+        let b = flutter::sweep(&profile, &starts, &speeds, &mut |_| true);
+        let (ca, cb) = (a.critical.as_ref().unwrap(), b.critical.as_ref().unwrap());
+        assert!((ca.wind_speed / cb.wind_speed - 1.0).abs() < PIVOTING_AGREEMENT, "{} against {}", ca.wind_speed, cb.wind_speed);
+        assert!((ca.point.eigenvalue - cb.point.eigenvalue).norm() < PIVOTING_AGREEMENT * ca.point.eigenvalue.norm());
+        for (ba, bb) in a.branches.iter().zip(&b.branches) {
+            for (k, (pa, pb)) in ba.points.iter().zip(&bb.points).enumerate() {
+                match (pa, pb) {
+                    (Some(pa), Some(pb)) => assert!(
+                        (pa.eigenvalue - pb.eigenvalue).norm() < PIVOTING_AGREEMENT * pa.eigenvalue.norm(),
+                        "mode {} at {} m/s: {} against {}",
+                        ba.mode,
+                        speeds[k],
+                        pa.eigenvalue,
+                        pb.eigenvalue
+                    ),
+                    (None, None) => {}
+                    _ => panic!("mode {} at {} m/s: a point on one path only ({pa:?} against {pb:?})", ba.mode, speeds[k]),
+                }
+            }
+        }
+        assert_eq!(a.warnings, b.warnings);
+    }
+
+    /// Issue 22: the full-mode sweep's cost independent of the requested grid. The paper's plate
+    /// (`seed-plate-full`, 2 x 10, 1 to 150 m/s on its 1 m/s grid) swept on every grid speed and
+    /// with adaptive steps: the same critical speed to [`SAME_CRITICAL`] (both refine the same
+    /// crossing by regula falsi, `SPEED_TOLERANCE`), the same critical frequency, the same
+    /// source; every adaptive point equal to the grid's point at the same speed to
+    /// [`SAME_POINT`], with points at the same speeds on both or neither; and the adaptive sweep
+    /// at most [`COST_FRACTION`] of the grid's factorisations. Measured: the grid 311
+    /// factorisations (1317 steps) over 150 speeds, adaptive 53 (607 steps) over 79 speeds; U_F
+    /// 112.0915863565 m/s both, equal to 3e-15; the points to 3.6e-9.
+    #[test]
+    fn the_adaptive_full_mode_sweep_costs_a_fraction_of_the_1_m_s_grid_for_the_same_critical_speed() {
+        /// Issue 22's requirement.
+        const SAME_CRITICAL: f64 = 1e-6;
+        /// Two converged points of the same root from different predictions: each within the
+        /// iteration's convergence of the root (`EIGEN_TOLERANCE` 1e-10 where it converges
+        /// quadratically, `NEAR_DEFECTIVE_TOLERANCE` 1e-7 near the heave branch's branch point
+        /// at 78 m/s, where the largest difference, 3.6e-9, is measured): 1e-7.
+        const SAME_POINT: f64 = 1e-7;
+        /// A fifth of the grid's factorisations (measured: 53 / 311 = 0.17; 69, 0.22, when a
+        /// continuation that loses its frequency still halves its step 8 times before it ends).
+        const COST_FRACTION: f64 = 0.2;
+        let (model, _) = crate::analysis::parse(&crate::model::examples::example("seed-plate-full").unwrap()).unwrap();
+        assert_eq!((model.wind_speed.from, model.wind_speed.to, model.wind_speed.step), (1.0, 150.0, 1.0));
+        let setup = deck_setup(&model).unwrap();
+        let used: Vec<&Mode> = setup.chosen.iter().map(|&n| &setup.modes[n - 1]).collect();
+        let load = SectionLoad::new(&setup.deck, &setup.kinematics, model.aero_load);
+        let rayleigh = run_rayleigh(model.damping_ratio, &setup.modes, &used).unwrap();
+        let forces = || Forces::new(&model, deck_reference(&setup.kinematics, setup.deck.width())).unwrap();
+        let system = FullSystem::new(forces(), &setup.deck, &load, rayleigh);
+        let starts: Vec<BranchStart> = used.iter().map(|m| branch_start(m, m.vector.clone())).collect();
+        let speeds = flutter::wind_speeds(1.0, 150.0, 1.0);
+        let grid = flutter::sweep(&system, &starts, &speeds, &mut |_| true);
+        let adaptive = flutter::sweep_adaptive(&system, &starts, &speeds, &mut |_| true);
+        let (cg, ca) = (grid.critical.as_ref().unwrap(), adaptive.critical.as_ref().unwrap());
+        assert_eq!((cg.source, ca.source), (flutter::CriticalSource::Refined, flutter::CriticalSource::Refined));
+        assert_eq!(cg.branch, ca.branch);
+        assert!((ca.wind_speed / cg.wind_speed - 1.0).abs() < SAME_CRITICAL, "U_F {} adaptive against {} on the grid", ca.wind_speed, cg.wind_speed);
+        assert!((ca.point.eigenvalue - cg.point.eigenvalue).norm() < SAME_CRITICAL * cg.point.eigenvalue.norm());
+        assert!(
+            (adaptive.factorisations as f64) <= COST_FRACTION * grid.factorisations as f64,
+            "adaptive {} factorisations over {} speeds, the grid {} over {}",
+            adaptive.factorisations,
+            adaptive.wind_speeds.len(),
+            grid.factorisations,
+            grid.wind_speeds.len()
+        );
+        assert_eq!(adaptive.wind_speeds.first(), Some(&1.0));
+        assert_eq!(adaptive.wind_speeds.last(), Some(&150.0));
+        for (bg, ba) in grid.branches.iter().zip(&adaptive.branches) {
+            assert_eq!(ba.points.len(), adaptive.wind_speeds.len());
+            for (pa, u) in ba.points.iter().zip(&adaptive.wind_speeds) {
+                let k = speeds.iter().position(|s| s == u).expect("an adaptive speed is a grid speed");
+                match (&bg.points[k], pa) {
+                    (Some(pg), Some(pa)) => assert!(
+                        (pa.eigenvalue - pg.eigenvalue).norm() < SAME_POINT * pg.eigenvalue.norm(),
+                        "mode {} at {u} m/s: {} adaptive against {}",
+                        bg.mode,
+                        pa.eigenvalue,
+                        pg.eigenvalue
+                    ),
+                    (None, None) => {}
+                    (g, a) => panic!("mode {} at {u} m/s: grid {:?}, adaptive {:?}", bg.mode, g.is_some(), a.is_some()),
+                }
+            }
+        }
     }
 }

@@ -495,10 +495,11 @@ fn walk(value: &Value, limits: &Limits) -> Walked {
     w.choice::<AeroLoad>("aero_load", root.get("aero_load"));
     if let Some(a) = group("analysis") {
         let mut f = numeric("analysis");
-        f.extend([("method", Any, false), ("modes", CountList, false), ("damping", Any, false)]);
+        f.extend([("method", Any, false), ("modes", CountList, false), ("damping", Any, false), ("steps", Any, false)]);
         w.object("analysis", a, &f);
         w.choice::<Method>("analysis.method", a.get("method"));
         w.choice::<crate::model::Damping>("analysis.damping", a.get("damping"));
+        w.choice::<crate::model::Steps>("analysis.steps", a.get("steps"));
     }
     if let Some(s) = group("wind_speed") {
         w.wind_speed(s);
@@ -1286,13 +1287,6 @@ impl Findings {
         if deck.beam.is_some() && deck.cross_section.is_none() {
             // Its section is not built (the beam's own errors say why): no nodes to stand on.
             return;
-        }
-        if model.analysis.method == crate::model::Method::FullMode {
-            self.error(
-                "analysis.method",
-                "\"full_mode\"",
-                "a bridge with towers and stays runs multi-mode (its stays couple unknowns far apart along the span, so the full-mode band does not hold it)",
-            );
         }
         // A stay's working stress is hundreds of MPa; below 1 MPa it was likely given in MPa.
         let stresses = model.cables.iter().enumerate().map(|(i, c)| (format!("cables[{i}].stress"), c.stress));

@@ -193,7 +193,21 @@ export function estimateCost(model) {
   const full = model.analysis?.method === 'full_mode';
   const perSweep = full ? 0.3 : 0.02;
   const bytes = INSTANCE_BYTES + (full ? 3 * 16 * n * (4 * kd + 1) : 4 * 8 * n * (kd + 1));
+  if (full && model.towers?.length) return bridgeFullCost(model, speeds);
   return { unknowns: n, seconds: perSweep * (n / 135) ** 1.5 * (speeds / 150), megabytes: bytes / 1e6 };
+}
+
+/**
+ * Full-mode of a whole bridge (towers and stays, issue 22): scaled from the one bridge measured,
+ * `kap-shui-mun` (1539 unknowns, 100 sections, 176 stays; docs/performance.md "Full-mode flutter
+ * of whole bridges"): 2.9 s in Chromium for its 19 wind speeds below flutter (the browser
+ * bench; 1.1 s native), so ~0.15 s a speed, with the profile LU's cost growing as the square of the sections
+ * (band plus border); 24 MB above the multi-mode run's memory, growing alike. A rough figure:
+ * near flutter a speed costs more factorisations (the extended study 350 to 550 m/s: see there).
+ */
+function bridgeFullCost(model, speeds) {
+  const grow = (Number(model.mesh?.sections ?? fields.defaultValue('mesh.sections')) / 100) ** 2;
+  return { unknowns: null, bridge: true, seconds: 0.15 * speeds * grow, megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6 };
 }
 /** The wasm instance before a run (code, data, stack), measured after a 1 x 1 run: 1.5 MB. */
 const INSTANCE_BYTES = 1.5e6;
@@ -204,13 +218,16 @@ function updateSizeWarning(model) {
   const limit = sf.maxUnknowns();
   const refused = cost && cost.unknowns > limit;
   const big = cost && (refused || cost.seconds > WARN_SECONDS || cost.megabytes > WARN_MEGABYTES);
-  $('size-warning').hidden = !big;
+  // Full-mode on a whole bridge always says its estimated cost (it is seconds, not milliseconds).
+  $('size-warning').hidden = !(big || cost?.bridge);
   // Above the validator's limit no estimate is given: the run will be refused.
-  $('size-warning').textContent = !big
-    ? ''
-    : refused
-      ? `Too large to run: ${cost.unknowns} unknowns, above the limit of ${limit} (fewer strips or sections).`
-      : `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.`;
+  $('size-warning').textContent = refused
+    ? `Too large to run: ${cost.unknowns} unknowns, above the limit of ${limit} (fewer strips or sections).`
+    : cost?.bridge
+      ? `Full-mode on the whole bridge: about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB (estimated).`
+      : big
+        ? `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.`
+        : '';
 }
 
 /** Thresholds above which the page warns before a run (it still runs; Rust refuses past its limit). */
