@@ -16,6 +16,8 @@ const ops = {
   version: () => sf.version(),
   theodorsen: (kind, k) => sf.theodorsen(kind, k),
   validate: (json) => sf.validate(json),
+  // Natural modes alone (the shapes a loaded model's followed-mode list names).
+  modes: (json) => sf.modes(json),
   // The bridge's wireframe (towers, every stay) for the bridge tab's drawing.
   bridgeDrawing: (json) => sf.bridgeDrawing(json),
   // The page's run: natural modes with their shapes and the flutter sweep, from one structure

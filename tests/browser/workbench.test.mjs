@@ -88,6 +88,28 @@ test('followed modes follow the structure: the seed plate made a box girder flut
   assert.match(await page.getByTestId('followed-why').textContent(), /as listed in Modes followed/);
 });
 
+test('followed modes follow the structure with no run before: the seed plate chosen and made a box girder, then Run', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  const box = nativeExample('box-girder');
+  await page.evaluate((b) => {
+    const s = window.stripflutter;
+    const m = s.form.toModel().model;
+    for (const k of ['deck', 'mesh', 'modes', 'wind_speed', 'damping_ratio']) m[k] = b[k];
+    s.form.load(m);
+    document.getElementById('model-form').dispatchEvent(new Event('input', { bubbles: true }));
+  }, box);
+  assert.equal(await page.locator('[name="analysis.modes"]').inputValue(), '1, 4');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  // The list [1, 4] named the plate's heave 1 and torsion 1; on the box, mode 4 is heave 2.
+  const model = await page.evaluate(() => window.stripflutter.state.model);
+  assert.equal(model.analysis.modes, undefined);
+  const own = nativeRun(model);
+  assertClose(await page.evaluate(() => window.stripflutter.state.result.flutter.critical_wind_speed), own.flutter.critical_wind_speed, SAME_ENGINE, 'U_F of the box');
+  assert.match(await page.getByTestId('followed-why').textContent(), /mode 4 is now symmetric heave 2 \(was torsion 1\)/);
+});
+
 /** A half-sine V1 (uz) and T1 (rx) at x = 0, 75, ..., 300 with `sep` between cells and `point` as the decimal mark. */
 function halfSines(sep, point) {
   const lines = [['x', 'V1:uz', 'T1:rx'].join(sep)];

@@ -19,7 +19,7 @@ const DEFAULT_PRESET = 'seed-plate';
 
 // `preset`: the example the form was loaded from (null for a file or a link); `edited`: the user
 // has changed the model since, so it is theirs (no longer named or described as the example).
-const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null, follow: null, followReset: null };
+const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null, follow: null, followReset: null, followLoaded: null };
 
 // ---------------------------------------------------------------- messages
 
@@ -349,6 +349,7 @@ function loadModel(model, { description = '', preset = null } = {}) {
   setStatus('');
   state.follow = null;
   state.followReset = null;
+  state.followLoaded = form.toModel().model;
   state.preset = preset;
   state.edited = false;
   $('preset-description').textContent = description || model?.description || '';
@@ -413,6 +414,8 @@ async function runAnalysis({ reveal = false } = {}) {
   document.body.dataset.run = 'running';
   setStatus('Computing natural modes…');
   try {
+    await recordLoadedShapes(model);
+    if (id !== state.runId) return;
     const out = await engine.call('analyse', [JSON.stringify(model)], (f) => {
       if (id !== state.runId) return;
       $('progress').value = f;
@@ -468,13 +471,14 @@ async function runAnalysis({ reveal = false } = {}) {
 /**
  * `analysis.modes` names a deck's modes by number, and a number names another mode once the
  * structure changes (the seed plate made a box girder: its mode 4 is no longer torsion 1). The
- * page keeps the shapes a list named when it was first run (`state.follow`: {list, shapes}); a
+ * page keeps the shapes a list named when it was loaded with a model or first run (`state.follow`:
+ * {list, shapes}; see `recordLoadedShapes`); a
  * later run of the same list that finds other shapes at those numbers returns the field to the
  * default (heave and torsion modes up to the first torsion) and runs again, and the result says
  * why (`state.followReset`: {list, was, now}). Typing in the field starts a new list.
  */
 function followedModesMoved(model, modes) {
-  const list = model.deck && Array.isArray(model.analysis?.modes) && model.analysis.modes.every(Number.isInteger) ? model.analysis.modes : null;
+  const list = followedList(model);
   if (!list) return false;
   const shapes = list.map((n) => modes.find((m) => m.number === n)?.shape ?? null);
   const f = state.follow;
@@ -489,6 +493,31 @@ function followedModesMoved(model, modes) {
   state.follow = null;
   state.followReset = { list, was: f.shapes, now: shapes };
   return true;
+}
+
+/**
+ * A list that came with a loaded model (an example, a file, a link) names that model's modes: when
+ * the structure changed before the list's first run, its shapes are taken from the model as it
+ * was loaded (`state.followLoaded`), so that the run below compares against them, not against the
+ * changed structure's.
+ */
+async function recordLoadedShapes(model) {
+  const loaded = state.followLoaded;
+  const list = followedList(model);
+  if (!list || state.follow || !loaded || followedList(loaded)?.join() !== list.join()) return;
+  const strip = (m) => JSON.stringify({ ...m, analysis: undefined, wind_speed: undefined });
+  if (strip(loaded) === strip(model)) return;
+  try {
+    const r = await engine.call('modes', [JSON.stringify(loaded)]);
+    state.follow = { list, shapes: list.map((n) => r.modes.find((m) => m.number === n)?.shape ?? null) };
+  } catch {
+    // The loaded model does not build (it was being edited): its first run records the list.
+  }
+}
+
+/** A deck model's `analysis.modes` when it is a list of mode numbers, else null. */
+function followedList(model) {
+  return model?.deck && Array.isArray(model.analysis?.modes) && model.analysis.modes.every(Number.isInteger) ? model.analysis.modes : null;
 }
 
 /** The compact result under Run (shown on phones): U_F, f_F and a link to the plots. */
@@ -775,6 +804,7 @@ function restore(s) {
   form.load(s.formModel);
   state.follow = null;
   state.followReset = null;
+  state.followLoaded = form.toModel().model;
   state.preset = s.preset;
   state.edited = s.edited;
   $('preset').value = s.selector;
@@ -928,6 +958,7 @@ async function main() {
     if (ev.target.name === 'analysis.modes' && ev.isTrusted) {
       state.follow = null;
       state.followReset = null;
+      state.followLoaded = null;
     }
   });
   setupModal({
