@@ -222,13 +222,15 @@ fn a_branch_lost_and_found_again_is_followed_to_its_crossing() {
             assert!((p.eigenvalue - root(0, *u)).norm() < 1e-8 * p.eigenvalue.norm(), "mode 1 at {u} m/s");
         }
     }
-    // Damped before it turned overdamped: routine, a note (issue 24), not a warning.
+    // Its last own point (8 m/s) has the closed-form decrement 0.078, a hair from zero next to
+    // the routine-loss margin of 1: the loss can hide an instability, so it stays a warning.
+    assert!(decrement(0, 8.0) < 0.1, "{}", decrement(0, 8.0));
     assert!(
-        s.notes.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory") && w.contains("found again at U = 16")),
+        s.warnings.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory") && w.contains("found again at U = 16")),
         "{:?}",
-        s.notes
+        s.warnings
     );
-    assert!(!s.warnings.iter().any(|w| w.contains("non-oscillatory")), "{:?}", s.warnings);
+    assert!(!s.notes.iter().any(|w| w.contains("non-oscillatory")), "{:?}", s.notes);
     let c = s.critical.expect("flutters");
     assert_eq!(c.branch, 0, "mode 1's crossing at 21 m/s");
     assert_eq!(c.source, CriticalSource::Refined);
@@ -386,4 +388,23 @@ fn a_loss_from_an_unstable_point_stays_a_warning() {
     assert!(!s.notes.iter().any(|w| w.contains("non-oscillatory")), "{:?}", s.notes);
     let c = s.critical.expect("flutters");
     assert!((c.wind_speed - FLUTTER[0]).abs() < REFINED, "{}", c.wind_speed);
+}
+
+/// Failed solves before a loss are not a note when the branch was close to zero decrement
+/// (review H2, M1): mode 1's last own point, 20 m/s, has the closed-form decrement 0.0037 (its
+/// flutter is at 21 m/s); its solve at 22 m/s fails (non-finite matrices), where the closed-form
+/// root is unstable; it is overdamped from 24 m/s to the end (its iteration fails at 24 m/s and
+/// loses the frequency at 26 m/s). No converged point shows the
+/// instability, so the failed point and the loss can hide it: both must be warnings. Before the
+/// fix both were notes ("as its damped roots approach the real axis").
+#[test]
+fn failed_solves_before_a_loss_near_zero_decrement_stay_warnings() {
+    let s = sweep(&Synthetic::new((21.0, 23.0), Poison::NonFinite, Some((24.0, 40.0))));
+    assert!(decrement(0, 20.0) > 0.0 && decrement(0, 20.0) < 0.01, "{}", decrement(0, 20.0));
+    assert!(decrement(0, 22.0) < 0.0);
+    let i22 = s.wind_speeds.iter().position(|&u| u == 22.0).unwrap();
+    assert!(s.branches[0].points[i22].is_none());
+    assert!(s.warnings.iter().any(|w| w.starts_with("branch of mode 1: no converged point") && w.contains("U = 22.000")), "{:?}", s.warnings);
+    assert!(s.warnings.iter().any(|w| w.starts_with("branch of mode 1 becomes non-oscillatory")), "{:?}", s.warnings);
+    assert!(s.notes.is_empty(), "{:?}", s.notes);
 }

@@ -70,8 +70,10 @@ impl Point {
 pub enum PointFailure {
     /// The iteration did not converge within [`MAX_ITERATIONS`].
     NotConverged,
-    /// The frequency went to zero or negative: the branch became non-oscillatory.
-    LostFrequency,
+    /// The frequency went to zero or negative: the branch became non-oscillatory. Holds the
+    /// eigenvalue estimate lambda [1/s] at which it did (its real part says in which half-plane
+    /// the roots met the real axis).
+    LostFrequency(Complex<f64>),
     /// A matrix or vector became non-finite; names which.
     NonFinite(&'static str),
     /// The iteration settled on an eigenvalue estimate whose relative residual
@@ -122,7 +124,7 @@ impl PointFailure {
     pub fn reason(&self) -> String {
         match self {
             PointFailure::NotConverged => format!("frequency iteration did not converge in {MAX_ITERATIONS} steps"),
-            PointFailure::LostFrequency => "the frequency went to zero".into(),
+            PointFailure::LostFrequency(_) => "the frequency went to zero".into(),
             PointFailure::NonFinite(what) => format!("non-finite numbers in {what}"),
             PointFailure::Residual(r) => {
                 format!("the iteration settled with relative residual {r:.1e} (above {RESIDUAL_TOLERANCE:.0e}): no eigenpair")
@@ -158,7 +160,7 @@ pub fn solve_point_with(
     let mut last_correction = f64::INFINITY;
     for iteration in 1..=MAX_ITERATIONS {
         if lost_frequency(lambda) {
-            return Err(PointFailure::LostFrequency);
+            return Err(PointFailure::LostFrequency(lambda));
         }
         shift.steps += 1;
         let k = system.width() * lambda.im / wind_speed;
@@ -195,7 +197,7 @@ pub fn solve_point_with(
         }
         if converged(change, correction, last_correction, reuse, iteration) {
             if lost_frequency(lambda) {
-                return Err(PointFailure::LostFrequency);
+                return Err(PointFailure::LostFrequency(lambda));
             }
             let r = residual(system, wind_speed, lambda, &z).map_err(PointFailure::Aerodynamics)?;
             if !r.is_finite() {

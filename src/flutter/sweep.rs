@@ -71,9 +71,9 @@ pub struct Sweep {
     pub critical: Option<Critical>,
     /// Warnings met on the way (points not converged, continuity uncertain, ...).
     pub warnings: Vec<String>,
-    /// Notes on normal behaviour met on the way, which cannot make the result wrong: a damped
-    /// branch (log decrement above zero at its last own point) turning overdamped, its two complex
-    /// roots meeting on the real axis in the stable half-plane (see [`Track::is_routine`]).
+    /// Notes on normal behaviour met on the way: a clearly damped branch (log decrement at least
+    /// [`ROUTINE_DECREMENT`] at its last own point) turning overdamped, its two complex roots
+    /// meeting on the real axis in the stable half-plane (see [`Track::is_routine`]).
     pub notes: Vec<String>,
     /// Whether the sweep was stopped by the progress callback.
     pub cancelled: bool,
@@ -151,7 +151,9 @@ impl Continuity {
 /// find it (wind speed, why).
 struct Loss {
     since: f64,
-    /// The branch's last own point before the loss was damped (log decrement above zero).
+    /// The branch's last own point before the loss was clearly damped (log decrement at least
+    /// [`ROUTINE_DECREMENT`]) and, for a lost frequency, the roots met the real axis in the stable
+    /// half-plane (the estimate's real part below zero).
     damped: bool,
     reason: LossReason,
     found: Option<f64>,
@@ -201,7 +203,7 @@ impl Track {
         let resumed = matches!(self.branch.points.last(), Some(None));
         match result {
             Ok((_, true)) if resumed => {
-                self.lose_current(LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found a root not continuous with it")));
+                self.lose_current(LossReason::Jumped(format!("at U = {u:.3} m/s its iteration found a root not continuous with it")), true);
                 self.branch.points.push(None);
             }
             Ok((point, unsure)) => {
@@ -229,14 +231,14 @@ impl Track {
                 self.branch.points.push(Some(point));
             }
             Err(failure) => {
-                if failure == PointFailure::LostFrequency {
+                if let PointFailure::LostFrequency(lambda) = failure {
                     // Two complex roots met on the real axis: the branch is overdamped (or
                     // divergent) here and has no frequency or decrement; it is sought again at
                     // the next wind speeds, from its last own point (its natural mode if none).
                     if matches!(self.state, State::Fresh) {
                         self.state = State::Tracking { wind_speed: f64::NAN, point: natural_point(start), previous: Vec::new() };
                     }
-                    self.lose_current(LossReason::NonOscillatory(u));
+                    self.lose_current(LossReason::NonOscillatory(u), lambda.re < 0.0);
                 }
                 self.failures.push((u, failure));
                 self.branch.points.push(None);
@@ -304,7 +306,7 @@ impl Track {
         };
         self.branch.points.pop();
         self.branch.points.push(None);
-        let damped = before.log_decrement() > 0.0;
+        let damped = before.log_decrement() >= ROUTINE_DECREMENT;
         self.state = State::Lost { wind_speed: since, point: before };
         match self.losses.last_mut() {
             Some(loss) if loss.found == Some(u) => {
@@ -323,12 +325,13 @@ impl Track {
         self.losses.iter().filter(|l| matches!(l.reason, LossReason::NonOscillatory(_))).map(|l| l.since).collect()
     }
 
-    /// The branch has lost its root after its current point, for `reason`.
-    fn lose_current(&mut self, reason: LossReason) {
+    /// The branch has lost its root after its current point, for `reason`; `stable`: the roots
+    /// met the real axis in the stable half-plane.
+    fn lose_current(&mut self, reason: LossReason, stable: bool) {
         let State::Tracking { wind_speed, point, .. } = &self.state else { return };
         let (since, point) = (*wind_speed, point.clone());
         self.resumption = None;
-        let damped = point.log_decrement() > 0.0;
+        let damped = stable && point.log_decrement() >= ROUTINE_DECREMENT;
         self.state = State::Lost { wind_speed: since, point };
         self.losses.push(Loss { since, damped, reason, found: None, missed: None });
     }
@@ -345,8 +348,9 @@ impl Track {
         self.messages(true)
     }
 
-    /// A loss is routine when a damped branch (log decrement above zero at its last own point)
-    /// turns non-oscillatory: its complex pair met on the real axis in the stable half-plane, the
+    /// A loss is routine when a clearly damped branch (log decrement at least
+    /// [`ROUTINE_DECREMENT`] at its last own point) turns non-oscillatory with its estimate in the
+    /// stable half-plane (real part below zero): its complex pair met on the real axis there, the
     /// overdamping of a heave branch as the aerodynamic damping grows with U. A real root crossing
     /// zero is divergence, found on its own ([`crate::flutter::divergence`]); a branch found again
     /// already unstable is warned of where the critical point is sought.
@@ -386,9 +390,11 @@ impl Track {
                 }
             });
         }
-        // Failed solves between a damped last own point and the routine loss right after it are
-        // the approach of the two roots to the real axis (they are close there, so the iteration
-        // converges slowly): part of that loss, a note with it.
+        // Failed solves between a clearly damped last own point and the routine loss right after
+        // it are probably the approach of the two roots to the real axis (they are close there,
+        // so the iteration converges slowly): a note with that loss. The margin of
+        // ROUTINE_DECREMENT is what makes an unseen crossing in between unlikely; a branch near
+        // zero decrement before its failed solves keeps them as warnings.
         let approach = |u: f64| {
             self.losses.iter().any(|l| match l.reason {
                 LossReason::NonOscillatory(at) => Track::is_routine(l) && l.since < u && u < at,
@@ -396,13 +402,13 @@ impl Track {
             })
         };
         let other: Vec<&(f64, PointFailure)> =
-            self.failures.iter().filter(|(u, f)| *f != PointFailure::LostFrequency && approach(*u) == routine).collect();
+            self.failures.iter().filter(|(u, f)| !matches!(f, PointFailure::LostFrequency(_)) && approach(*u) == routine).collect();
         if let Some((u, f)) = other.first() {
             out.push(format!(
                 "branch of mode {mode}: no converged point at {} wind speed(s), the first at U = {u:.3} m/s ({}){}",
                 other.len(),
                 f.reason(),
-                if routine { ", as its damped roots approach the real axis before it turns overdamped" } else { "" }
+                if routine { ", probably as its damped roots approach the real axis before it turns overdamped" } else { "" }
             ));
         }
         if routine {
@@ -430,6 +436,13 @@ fn natural_point(start: &BranchStart) -> Point {
 
 /// Relative distance below which two branches' eigenvalues at one wind speed are the same root.
 const SAME_ROOT: f64 = 1e-6;
+
+/// Log decrement [-] a branch's last own point must reach for its loss of frequency to be routine
+/// (a note): delta = 1 is a damping ratio of 0.16, so far from the flutter crossing at zero that
+/// no crossing is likely hidden in the step to the loss; the heave branches of the examples that
+/// turn overdamped are at 4 to 13 there (seed-plate's mode 1 at 78 m/s: 13.0; great-belt-modal's
+/// at 74 m/s: 5.6), while a branch at 0.01 is a hair from its own flutter and stays a warning.
+const ROUTINE_DECREMENT: f64 = 1.0;
 
 /// Two branches found on the same eigenvalue at the latest wind speed `u`: one of them jumped
 /// onto the other's root. The one that resumed after a gap, or else the one less correlated with
