@@ -229,9 +229,11 @@ fn five_rows_of_exact_theodorsen_flutter_as_the_two_dof_check() {
     assert!((u / 112.8 - 1.0).abs() < FIVE_ROW_TABLE && (f / 0.1039 - 1.0).abs() < FIVE_ROW_TABLE, "{u} m/s at {f} Hz");
     assert_eq!(r.flutter.critical_branch, Some(4));
     // The coverage message says where the critical point lies and which branches left the table;
-    // with the critical point inside the table it is a note (issue 24), not a warning.
-    assert!(!r.warnings.iter().any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.warnings);
-    let w = r.notes.iter().find(|w| w.starts_with("derivatives.table covers")).expect("a coverage note");
+    // the critical point is inside the table, but the torsion branch reads extrapolated rows
+    // below U_F (from 1 m/s), so the stability below U_F rests on them: a warning (review M2).
+    assert!(!r.notes.iter().any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.notes);
+    let w = r.warnings.iter().find(|w| w.starts_with("derivatives.table covers")).expect("a coverage warning");
+    assert!(w.contains("rests on extrapolated rows from U = 1 m/s"), "{w}");
     assert!(w.contains("the critical point (U/(f B) = 27.") && w.contains("lies inside it"), "{w}");
     assert!(w.contains("mode 4 (torsion 1) below it at U = 1 to"), "{w}");
 }

@@ -269,8 +269,11 @@ fn table_coverage_is_read_over_every_width() {
                              "segments": [{"from": 0.0, "to": 500.0, "width": B1}, {"from": 500.0, "to": 1000.0, "width": B2}]},
                    "air_density": RHO, "derivatives": full_table(), "wind_speed": {"from": 5.0, "to": 150.0, "step": 5.0}});
     let r = run_value(&v);
-    // (a note when the critical point lies inside the table, else a warning: issue 24)
-    let warning = r.warnings.iter().chain(&r.notes).find(|w| w.starts_with("derivatives.table covers")).expect("a coverage message");
+    // The heave branch reads extrapolated rows at 5 m/s, below U_F: the stability below U_F rests
+    // on them, so the message is a warning (review M2), never a note.
+    assert!(!r.notes.iter().any(|w| w.starts_with("derivatives.table covers")), "{:?}", r.notes);
+    let warning = r.warnings.iter().find(|w| w.starts_with("derivatives.table covers")).expect("a coverage warning");
+    assert!(warning.contains("stability below U_F = ") && warning.contains("rests on extrapolated rows from U = 5 m/s"), "{warning}");
     assert!(warning.contains("mode 1 (V1) below it at U = 5 m/s"), "{warning}");
     let (u, f) = (r.flutter.critical_wind_speed.expect("flutters"), r.flutter.critical_frequency_hz.unwrap());
     let range = format!("U/(f B) = {:.3} to {:.3} over the deck's widths", u / (f * B2), u / (f * B1));

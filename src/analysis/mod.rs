@@ -411,6 +411,8 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
     let (lo, hi) = (*table.reduced_velocity.first()?, *table.reduced_velocity.last()?);
     let reduced = |u: f64, p: &flutter::Point, width: f64| u / (p.frequency_hz() * width);
     let mut left = Vec::new();
+    // The lowest wind speed [m/s] at which some branch reads extrapolated rows.
+    let mut lowest = f64::INFINITY;
     for b in &sweep.branches {
         let mut below: Vec<f64> = Vec::new();
         let mut above: Vec<f64> = Vec::new();
@@ -427,6 +429,7 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
             (Some(a), Some(z)) => format!("at U = {a} to {z} m/s"),
             _ => String::new(),
         };
+        lowest = below.iter().chain(&above).fold(lowest, |a, &u| a.min(u));
         if !below.is_empty() {
             left.push(format!("mode {} ({}) below it {}", b.mode, b.shape, span(&below)));
         }
@@ -456,19 +459,26 @@ fn table_coverage_over(model: &Model, sweep: &flutter::Sweep, narrowest: f64, wi
         aero::Extrapolation::Reduced => "the end rows' reduced coefficients held",
         aero::Extrapolation::Hold => "the end rows held",
     };
+    // U_F is the lowest crossing of all branches: a branch on extrapolated rows below it is a
+    // verdict "stable there" that rests on them.
+    let below_critical = sweep.critical.as_ref().filter(|c| lowest < c.wind_speed);
+    let rests = match below_critical {
+        Some(c) => format!("; stability below U_F = {:.3} m/s rests on extrapolated rows from U = {lowest} m/s", c.wind_speed),
+        None => String::new(),
+    };
     let text = format!(
-        "derivatives.table covers U/(f B) = {} to {}: {critical}; extrapolated ({how}) for {}",
+        "derivatives.table covers U/(f B) = {} to {}: {critical}; extrapolated ({how}) for {}{rests}",
         short(lo),
         short(hi),
         left.join(", ")
     );
-    Some(Coverage { text, routine: inside })
+    Some(Coverage { text, routine: inside && below_critical.is_none() })
 }
 
 /// What [`table_coverage`] says, and whether it is routine: the critical point lies inside the
-/// table, so U_F and f_F rest on measured rows only (extrapolation elsewhere changes no number
-/// the run reports as critical). Otherwise (U_F on extrapolated rows, or no critical point in
-/// range, a verdict that rests on them) it is a warning.
+/// table and every extrapolated point lies above U_F, so U_F, f_F and the stability below U_F
+/// rest on measured rows only. Otherwise (U_F on extrapolated rows, a branch on extrapolated rows
+/// below U_F, or no critical point in range: verdicts that rest on them) it is a warning.
 struct Coverage {
     text: String,
     routine: bool,

@@ -38,7 +38,11 @@ test('no example opens with a Warning: routine messages (a heave branch turning 
       text: document.getElementById('warnings').textContent,
       notes: window.stripflutter.state.result.notes ?? [],
     }));
-    assert.equal(shown.warnings, false, `${name} opens with a warning: ${shown.text}`);
+    // great-belt-section's measured table starts at U/(f B) = 5: its torsion branch reads held
+    // end rows from 5 to 39 m/s, below U_F = 72 m/s, so "stable below U_F" rests on them. That
+    // can make the result wrong, so it is a warning (review M2), the one an example keeps.
+    const allowed = name === 'great-belt-section' && /^derivatives\.table covers .*stability below U_F = [\d.]+ m\/s rests on extrapolated rows/.test(shown.text.replace(/^\s*Warnings?:?\s*/i, '').trim());
+    assert.equal(shown.warnings && !allowed, false, `${name} opens with a warning: ${shown.text}`);
     if (name === 'seed-plate') {
       // The heave branch's overdamping is said, as a note, folded.
       assert.ok(shown.notes.some((n) => n.startsWith('branch of mode 1 becomes non-oscillatory')), JSON.stringify(shown.notes));
