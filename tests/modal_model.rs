@@ -538,3 +538,26 @@ fn a_width_column_gives_the_segments() {
     assert_eq!(imported.model.element_widths(), vec![20.0, 20.0, 26.0, 26.0, 20.0, 20.0]);
     assert_eq!(imported.report.segments, 1);
 }
+
+/// A cell that may hold a thousands separator is refused with both readings where decimal commas
+/// are read (review M3), as the page's number rule refuses `1,250`: an en-US tab table with the
+/// coordinate 1,275 (#,##0) and a European semicolon table with 1.275. Before, both read 1.275
+/// silently (the sort then moved the line).
+#[test]
+fn a_thousands_separator_in_a_decimal_comma_table_is_refused_with_both_readings() {
+    for (sep, point, cell) in [("\t", ".", "1,275"), (";", ",", "1.275")] {
+        let table = half_sine_table(sep, point).replacen(&format!("\n275{sep}"), &format!("\n{cell}{sep}"), 1);
+        assert!(table.contains(cell), "{table}");
+        match import_csv(&table, &half_sine_props(), sap_axes(), 20.0) {
+            Err(Error::Invalid(list)) => {
+                assert_eq!(list.len(), 1, "{list:?}");
+                let m = list[0].to_string();
+                assert!(m.contains("line 13, column 1") && m.contains("is ambiguous: write 1275 or 1.275"), "{m}");
+            }
+            other => panic!("{cell}: {:?}", other.map(|i| i.model.positions)),
+        }
+    }
+    // A decimal comma led by a zero, or with other than three digits after it, is read.
+    let table = half_sine_table(";", ",");
+    assert!(table.contains("0,258819") && import_csv(&table, &half_sine_props(), sap_axes(), 20.0).is_ok());
+}

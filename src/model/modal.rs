@@ -459,10 +459,12 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
         let mut y = f64::NAN;
         let mut row_width = f64::NAN;
         for (c, cell) in cells.iter().enumerate() {
-            let v = cells_of.number(cell);
-            let Some(v) = v else {
-                e.push(FieldError::new(format!("modal.csv line {}, column {}", l + 1, c + 1), format!("\"{cell}\""), cells_of.not_a_number()));
-                continue;
+            let v = match cells_of.number(cell) {
+                Ok(v) => v,
+                Err(why) => {
+                    e.push(FieldError::new(format!("modal.csv line {}, column {}", l + 1, c + 1), format!("\"{cell}\""), why));
+                    continue;
+                }
             };
             if c == 0 {
                 y = v;
@@ -716,13 +718,36 @@ impl Separator {
         }
     }
 
-    /// A cell's number: with a decimal comma read as a point where cells split at semicolons or tabs.
-    fn number(self, cell: &str) -> Option<f64> {
+    /// A cell's number: with a decimal comma read as a point where cells split at semicolons or
+    /// tabs. There a cell that may hold a thousands separator (1 to 3 digits not led by a zero,
+    /// then one comma, or in a semicolon table one point, then 3 digits: `1,250`, `1.250`) is
+    /// refused with both readings, as the page's number rule (www/js/numbers.js) refuses `1,250`.
+    fn number(self, cell: &str) -> Result<f64, String> {
         let text = match self {
             Separator::Plain => cell.to_string(),
-            _ => cell.replace(',', "."),
+            _ => {
+                let t = cell.trim();
+                let marks: &[char] = if self == Separator::Semicolons { &[',', '.'] } else { &[','] };
+                if let Some(at) = t.find(marks) {
+                    let (whole, rest) = (&t[..at], &t[at + 1..]);
+                    let digits = whole.trim_start_matches(['+', '-']);
+                    if (1..=3).contains(&digits.len())
+                        && !digits.starts_with('0')
+                        && digits.bytes().all(|b| b.is_ascii_digit())
+                        && rest.len() == 3
+                        && rest.bytes().all(|b| b.is_ascii_digit())
+                    {
+                        return Err(format!(
+                            "is ambiguous: write {whole}{rest} or {whole}.{rest} (the {} may be a decimal mark or a thousands separator; cells split at {})",
+                            if t.as_bytes()[at] == b',' { "comma" } else { "point" },
+                            self.name()
+                        ));
+                    }
+                }
+                t.replace(',', ".")
+            }
         };
-        text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
+        text.trim().parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| self.not_a_number())
     }
 
     fn name(self) -> &'static str {
