@@ -363,3 +363,30 @@ test('print: the model summary and the results only, no tools, empty forms or im
   for (const sel of ['[name="deck.width"]', '[name="supports.start"]', '[name="wind_speed.to"]', '[name="analysis.method"]', '#summary', '#plots-card']) assert.equal(await shown(sel), true, `${sel} not printed`);
   await page.screenshot({ path: 'test-output/workbench-print.png', fullPage: true });
 });
+
+test('the result line and the pinned status say what was swept: divergence, the last speed reached, "(at most)"', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  // The seed plate flutters and diverges in range (the result's U_d, as the summary shows it).
+  const f = await page.evaluate(() => window.stripflutter.state.result.flutter);
+  assert.ok(f.divergence_wind_speed > f.critical_wind_speed, JSON.stringify(f.divergence_wind_speed));
+  const line = await page.getByTestId('result-line').textContent();
+  assert.match(line, /^U_F = [\d.]+ m\/s · U_d = [\d.]+ m\/s · f_F = /, line);
+  // The line quotes the last speed the branches reached: from 2 to 95 in steps of 2 the sweep
+  // ends exactly at 95 (flutter::wind_speeds adds `to`), the review's 94 notwithstanding.
+  await page.locator('[name="wind_speed.from"]').fill('2');
+  await page.locator('[name="wind_speed.to"]').fill('95');
+  await page.locator('[name="wind_speed.step"]').fill('2');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.match(await page.getByTestId('result-line').textContent(), /^no flutter up to 95 m\/s · plots$/);
+  // An upper bound pinned keeps its "(at most)" (the result line's rule, one helper).
+  await page.evaluate(() => {
+    const r = window.stripflutter.state.result.flutter;
+    Object.assign(r, { critical_wind_speed: 90, critical_source: 'upper_bound' });
+  });
+  await page.getByTestId('pin-baseline').click();
+  assert.match(await page.locator('#baseline-status').textContent(), /^Baseline pinned: U_F = 90 m\/s \(at most\)\./);
+});

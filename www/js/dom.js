@@ -10,6 +10,18 @@ export const NONE = '—';
 export const fmt = (v, digits = 6) => (typeof v === 'number' && Number.isFinite(v) ? formatValue(v, digits) : NONE);
 
 /** An element with attributes (`text` sets its text; `data-*`, aria and role as attributes) and children. */
+/**
+ * A run's result in one line, for the phone's result line and the pinned baseline's status:
+ * `U_F = X m/s` ("(at most)" for an upper bound) or "no flutter up to" the last wind speed the
+ * sweep reached (not the range asked for), and `U_d = X m/s` when the deck diverges in range.
+ */
+export function flutterHeadline(f) {
+  const to = f.branches?.map((b) => b.wind_speed?.at(-1)).filter((u) => typeof u === 'number').reduce((a, u) => Math.max(a, u), -Infinity);
+  const swept = Number.isFinite(to) ? ` up to ${fmt(to, 5)} m/s` : ' in range';
+  const speed = f.critical_wind_speed != null ? `U_F = ${fmt(f.critical_wind_speed, 5)} m/s${f.critical_source === 'upper_bound' ? ' (at most)' : ''}` : `no flutter${swept}`;
+  return f.divergence_wind_speed != null ? `${speed} · U_d = ${fmt(f.divergence_wind_speed, 5)} m/s` : speed;
+}
+
 export function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {

@@ -9,7 +9,7 @@ import { Plots, download } from './plots.js';
 import { formatValue } from './numbers.js';
 import { setupTeach } from './teach/index.js';
 import { compileWasm, workerUrl, singleFile } from './assets.js';
-import { $ } from './dom.js';
+import { $, flutterHeadline } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
 import { setupBridge } from './bridge/tab.js';
@@ -524,8 +524,7 @@ function followedList(model) {
 function renderResultLine(r, model) {
   const f = r.flutter;
   const line = $('result-line');
-  const to = model.wind_speed?.to ?? fields.defaultValue('wind_speed.to');
-  const speed = f.critical_wind_speed != null ? `U_F = ${formatValue(f.critical_wind_speed, 5)} m/s${f.critical_source === 'upper_bound' ? ' (at most)' : ''}` : `no flutter up to ${to} m/s`;
+  const speed = flutterHeadline(f);
   const freq = f.critical_frequency_hz != null ? ` · f_F = ${formatValue(f.critical_frequency_hz, 4)} Hz` : '';
   const link = Object.assign(document.createElement('a'), { href: '#plots-card', textContent: 'plots' });
   link.dataset.testid = 'result-line-plots';

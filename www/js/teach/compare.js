@@ -1,6 +1,6 @@
 // Compare with a pinned baseline: the baseline's curves drawn dashed under the current run's, a
 // table of result changes and of the inputs that differ.
-import { $, el, fmt, NONE } from '../dom.js';
+import { $, el, fmt, NONE, flutterHeadline } from '../dom.js';
 import { formatValue } from '../numbers.js';
 
 /** Every leaf (numbers, strings, booleans) as path -> JSON text, for the input comparison. */
@@ -22,8 +22,7 @@ export function setupCompare(ctx) {
     $('unpin-baseline').hidden = false;
     const f = state.result.flutter;
     // A run without flutter has no U_F to quote: it says so, with the range swept.
-    const to = f.branches[0]?.wind_speed?.at(-1);
-    const what = f.critical_wind_speed != null ? `U_F = ${fmt(f.critical_wind_speed, 5)} m/s` : `no flutter${to != null ? ` up to ${fmt(to, 5)} m/s` : ' in range'}`;
+    const what = flutterHeadline(f);
     $('baseline-status').textContent = `Baseline pinned: ${what}. Change the model and run again to compare.`;
     ctx.rerender();
   });
