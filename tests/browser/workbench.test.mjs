@@ -390,3 +390,14 @@ test('the result line and the pinned status say what was swept: divergence, the 
   await page.getByTestId('pin-baseline').click();
   assert.match(await page.locator('#baseline-status').textContent(), /^Baseline pinned: U_F = 90 m\/s \(at most\)\./);
 });
+
+test('the study offers the suggestions that apply, fields left at their default included: plate-section has four', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('plate-section');
+  // section.elastic_axis and section.torsion_damping_ratio are absent from the example (their
+  // defaults, 0, apply); the core's study reads them (study.rs base_value), so they are offered.
+  const model = await page.evaluate(() => window.stripflutter.form.toModel().model);
+  assert.equal(model.section.elastic_axis, undefined);
+  const offered = await page.evaluate(() => [...document.querySelectorAll('#study-field optgroup:first-child option')].map((o) => o.textContent.split(':')[0]));
+  assert.deepEqual(offered, ['section.heave_frequency_hz', 'section.mass', 'section.elastic_axis', 'section.torsion_damping_ratio']);
+});

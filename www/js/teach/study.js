@@ -44,8 +44,11 @@ export function setupStudy(ctx) {
     } catch {
       suggested = [];
     }
+    // A suggestion applies where the model holds the field, or may leave it at its default (its
+    // parent is in the model: no section default on a deck), as the core's study reads it.
     const present = new Set(numericPaths(model).map(([p]) => p));
-    suggested = suggested.filter((s) => present.has(s.vary));
+    const defaulted = (path) => fields.defaultValue(path) != null && model[path.split('.')[0]] != null && typeof model[path.split('.')[0]] === 'object';
+    suggested = suggested.filter((s) => present.has(s.vary) || defaulted(s.vary));
     study.suggested = suggested;
     if (suggested.length) {
       const g = el('optgroup', { label: 'Suggested for this example' });
