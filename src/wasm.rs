@@ -140,6 +140,16 @@ pub fn max_unknowns() -> usize {
     crate::model::validate::Limits::default().max_unknowns
 }
 
+/// The unknowns a deck model has as the validator counts them (see
+/// [`crate::model::validate::deck_unknowns`]), for the page's size warning; null without a deck
+/// or when the model does not read (its run will say why).
+#[wasm_bindgen(js_name = modelUnknowns)]
+pub fn model_unknowns(model_json: &str) -> Option<usize> {
+    let value: Value = serde_json::from_str(model_json).ok()?;
+    let (model, _) = crate::model::validate::parse(&value, &crate::model::validate::Limits::ceiling()).ok()?;
+    crate::model::validate::deck_unknowns(&model)
+}
+
 /// Validate a model: `{model, warnings}` (the model with defaults filled in) or an error object.
 #[wasm_bindgen]
 pub fn validate(model_json: &str) -> Result<JsValue, JsValue> {

@@ -993,6 +993,26 @@ fn check_plate(d: &crate::model::Deck, m: &crate::model::Mesh, e: &mut Vec<Field
     }
 }
 
+/// Nodal lines of a cross-section deck: its nodes, and each plate's lines inside it (strips - 1).
+fn section_lines(section: &crate::model::CrossSection) -> usize {
+    section.nodes.len().saturating_add(section.plates.iter().map(|p| p.strips.saturating_sub(1)).fold(0usize, |a, b| a.saturating_add(b)))
+}
+
+/// Spline unknowns the size limit counts: 4 per nodal line (u, v, w, theta) per spline
+/// coefficient, of which there are `sections + 3` (cubic B3-splines).
+fn spline_unknowns(lines: usize, sections: usize) -> usize {
+    4usize.saturating_mul(lines).saturating_mul(sections.saturating_add(3))
+}
+
+/// A deck model's unknowns as [`check`] counts them against [`Limits::max_unknowns`] (nodal
+/// lines: a flat plate's `strips + 1`, a cross-section's [`section_lines`]); None without a deck.
+/// For the page's size warning (one rule, not a page formula).
+pub fn deck_unknowns(model: &Model) -> Option<usize> {
+    let d = model.deck.as_ref()?;
+    let lines = d.cross_section.as_ref().map_or(model.mesh.strips.saturating_add(1), section_lines);
+    Some(spline_unknowns(lines, model.mesh.sections))
+}
+
 /// Every rule of a typed model (see the module doc): the range of each number and the rules
 /// across fields, each called once from here; also run by [`crate::analysis::run`] and
 /// [`crate::analysis::modes`], since a typed model may hold NaN, infinities or a zero step that
@@ -1014,7 +1034,7 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
                 m.strips.saturating_add(1)
             }
             Some(section) => {
-                let lines = section.nodes.len().saturating_add(section.plates.iter().map(|p| p.strips.saturating_sub(1)).fold(0usize, |a, b| a.saturating_add(b)));
+                let lines = section_lines(section);
                 // The structure step's own checks: the section, its materials, spans and knots;
                 // only when the size guard below passes (they lay out every nodal line: a plate
                 // of 1e9 strips would fill the memory before the guard said a word).
@@ -1032,7 +1052,7 @@ pub fn check(model: &Model, limits: &Limits) -> Result<Vec<String>, Error> {
                 lines
             }
         };
-        let n = 4usize.saturating_mul(lines).saturating_mul(m.sections.saturating_add(3));
+        let n = spline_unknowns(lines, m.sections);
         if n > limits.max_unknowns {
             e.push(FieldError::new(
                 "mesh.sections",

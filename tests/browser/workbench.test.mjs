@@ -401,3 +401,29 @@ test('the study offers the suggestions that apply, fields left at their default 
   const offered = await page.evaluate(() => [...document.querySelectorAll('#study-field optgroup:first-child option')].map((o) => o.textContent.split(':')[0]));
   assert.deepEqual(offered, ['section.heave_frequency_hz', 'section.mass', 'section.elastic_axis', 'section.torsion_damping_ratio']);
 });
+
+test('the size warning counts a cross-section deck as the engine does: its nodal lines, not mesh.strips', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('box-girder');
+  const set = (mesh) =>
+    page.evaluate((mesh) => {
+      const s = window.stripflutter;
+      const m = s.form.toModel().model;
+      m.mesh = { ...m.mesh, ...mesh };
+      s.form.load(m);
+      document.getElementById('model-form').dispatchEvent(new Event('input', { bubbles: true }));
+    }, mesh);
+  // The box: 5 nodes and plates of 2, 2, 1, 4, 1 strips, so 5 + (1 + 1 + 0 + 3 + 0) = 10 nodal
+  // lines; at 200 sections 4 x 10 x 203 = 8120 unknowns, above 6000 (mesh.strips plays no part).
+  await set({ sections: 200, strips: 1 });
+  await page.waitForFunction(() => !document.getElementById('size-warning').hidden);
+  assert.equal(await page.getByTestId('size-warning').textContent(), 'Too large to run: 8120 unknowns, above the limit of 6000 (fewer strips or sections).');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'invalid');
+  // A large mesh.strips left on the box (the page's flat-plate count: 4 x 101 x 19 = 7676) is no
+  // refusal: 4 x 10 x 19 = 760 unknowns, and it runs.
+  await set({ sections: 16, strips: 100 });
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.equal(await page.getByTestId('size-warning').isHidden(), true, await page.getByTestId('size-warning').textContent());
+});

@@ -182,8 +182,10 @@ export function estimateCost(model) {
   if (!model?.deck) return null;
   const strips = Number(m.strips ?? fields.defaultValue('mesh.strips'));
   const sections = Number(m.sections ?? fields.defaultValue('mesh.sections'));
-  const n = 4 * (strips + 1) * (sections + 3);
-  const kd = 12 * (strips + 1) + 16;
+  // The unknowns as the engine's size limit counts them (a cross-section's nodal lines are its
+  // nodes and plate strips, not mesh.strips); the flat-plate count only where it gives none.
+  const n = sf.modelUnknowns(JSON.stringify(model)) ?? 4 * (strips + 1) * (sections + 3);
+  const kd = 12 * (n / (4 * (sections + 3))) + 16;
   const w = model.wind_speed ?? {};
   const [from, to, step] = ['from', 'to', 'step'].map((k) => Number(w[k] ?? fields.defaultValue(`wind_speed.${k}`)));
   const speeds = Math.max(1, Math.floor((to - from) / step) + 1 || 150);
