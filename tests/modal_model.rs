@@ -561,3 +561,18 @@ fn a_thousands_separator_in_a_decimal_comma_table_is_refused_with_both_readings(
     let table = half_sine_table(";", ",");
     assert!(table.contains("0,258819") && import_csv(&table, &half_sine_props(), sap_axes(), 20.0).is_ok());
 }
+
+/// A header split at semicolons over lines split at commas (review L3): one message naming the
+/// header's separator and a line, not one "must have N cells" per line (13 before).
+#[test]
+fn a_header_split_otherwise_than_its_lines_is_one_message() {
+    let table = half_sine_table(",", ".").replacen("x,V1:uz,T1:rx", "x;V1:uz;T1:rx", 1);
+    match import_csv(&table, &half_sine_props(), sap_axes(), 20.0) {
+        Err(Error::Invalid(list)) => {
+            assert_eq!(list.len(), 1, "{list:?}");
+            let m = list[0].to_string();
+            assert!(m.contains("13 of 13 lines") && m.contains("split at semicolons") && m.contains("line 2 has 1"), "{m}");
+        }
+        other => panic!("{:?}", other.map(|i| i.model.positions)),
+    }
+}

@@ -449,10 +449,14 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
     let mut rows: Vec<(f64, Vec<[f64; 6]>)> = Vec::new();
     let mut row_widths: Vec<f64> = Vec::new();
     let mut line_numbers: Vec<usize> = Vec::new();
+    // Lines whose cell count is not the header's (line number, cells).
+    let mut miscounted: Vec<(usize, usize)> = Vec::new();
+    let mut counted = 0usize;
     for (l, line) in lines {
         let cells = cells_of.split(line);
+        counted += 1;
         if cells.len() != header.len() {
-            e.push(FieldError::new(format!("modal.csv line {}", l + 1), format!("{} cells", cells.len()), format!("must have {} cells, as the header", header.len())));
+            miscounted.push((l + 1, cells.len()));
             continue;
         }
         let mut values = vec![[0.0; 6]; names.len()];
@@ -477,6 +481,22 @@ pub fn import_csv(csv: &str, properties: &[ModeProperties], axes: AxisMapping, w
         rows.push((y, values));
         row_widths.push(row_width);
         line_numbers.push(l + 1);
+    }
+    // Most lines split otherwise than the header: the separators differ; one message says so
+    // (not one per line).
+    match miscounted.first() {
+        Some(&(line, cells)) if 2 * miscounted.len() > counted => e.push(FieldError::new(
+            "modal.csv",
+            format!("{} of {counted} lines", miscounted.len()),
+            format!(
+                "split otherwise than the header: the header (line 1) has {} cells, split at {}; line {line} has {cells}: use one separator throughout",
+                header.len(),
+                cells_of.name()
+            ),
+        )),
+        _ => e.extend(miscounted.iter().map(|&(line, cells)| {
+            FieldError::new(format!("modal.csv line {line}"), format!("{cells} cells"), format!("must have {} cells, as the header", header.len()))
+        })),
     }
     let mut modes = Vec::new();
     for (j, name) in names.iter().enumerate() {
