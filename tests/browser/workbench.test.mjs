@@ -38,7 +38,11 @@ test('no example opens with a Warning: routine messages (a heave branch turning 
       text: document.getElementById('warnings').textContent,
       notes: window.stripflutter.state.result.notes ?? [],
     }));
-    assert.equal(shown.warnings, false, `${name} opens with a warning: ${shown.text}`);
+    // great-belt-section's measured table starts at U/(f B) = 5: its torsion branch reads held
+    // end rows from 5 to 39 m/s, below U_F = 72 m/s, so "stable below U_F" rests on them. That
+    // can make the result wrong, so it is a warning (review M2), the one an example keeps.
+    const allowed = name === 'great-belt-section' && /^derivatives\.table covers .*stability below U_F = [\d.]+ m\/s rests on extrapolated rows/.test(shown.text.replace(/^\s*Warnings?:?\s*/i, '').trim());
+    assert.equal(shown.warnings && !allowed, false, `${name} opens with a warning: ${shown.text}`);
     if (name === 'seed-plate') {
       // The heave branch's overdamping is said, as a note, folded.
       assert.ok(shown.notes.some((n) => n.startsWith('branch of mode 1 becomes non-oscillatory')), JSON.stringify(shown.notes));
@@ -86,6 +90,28 @@ test('followed modes follow the structure: the seed plate made a box girder flut
   assert.equal(await waitRun(page), 'done');
   assert.equal(await page.locator('[name="analysis.modes"]').inputValue(), '1, 6');
   assert.match(await page.getByTestId('followed-why').textContent(), /as listed in Modes followed/);
+});
+
+test('followed modes follow the structure with no run before: the seed plate chosen and made a box girder, then Run', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  const box = nativeExample('box-girder');
+  await page.evaluate((b) => {
+    const s = window.stripflutter;
+    const m = s.form.toModel().model;
+    for (const k of ['deck', 'mesh', 'modes', 'wind_speed', 'damping_ratio']) m[k] = b[k];
+    s.form.load(m);
+    document.getElementById('model-form').dispatchEvent(new Event('input', { bubbles: true }));
+  }, box);
+  assert.equal(await page.locator('[name="analysis.modes"]').inputValue(), '1, 4');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  // The list [1, 4] named the plate's heave 1 and torsion 1; on the box, mode 4 is heave 2.
+  const model = await page.evaluate(() => window.stripflutter.state.model);
+  assert.equal(model.analysis.modes, undefined);
+  const own = nativeRun(model);
+  assertClose(await page.evaluate(() => window.stripflutter.state.result.flutter.critical_wind_speed), own.flutter.critical_wind_speed, SAME_ENGINE, 'U_F of the box');
+  assert.match(await page.getByTestId('followed-why').textContent(), /mode 4 is now symmetric heave 2 \(was torsion 1\)/);
 });
 
 /** A half-sine V1 (uz) and T1 (rx) at x = 0, 75, ..., 300 with `sep` between cells and `point` as the decimal mark. */
@@ -336,4 +362,68 @@ test('print: the model summary and the results only, no tools, empty forms or im
   // Every part of the model is printed (not only the open tab), and the results.
   for (const sel of ['[name="deck.width"]', '[name="supports.start"]', '[name="wind_speed.to"]', '[name="analysis.method"]', '#summary', '#plots-card']) assert.equal(await shown(sel), true, `${sel} not printed`);
   await page.screenshot({ path: 'test-output/workbench-print.png', fullPage: true });
+});
+
+test('the result line and the pinned status say what was swept: divergence, the last speed reached, "(at most)"', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('seed-plate');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  // The seed plate flutters and diverges in range (the result's U_d, as the summary shows it).
+  const f = await page.evaluate(() => window.stripflutter.state.result.flutter);
+  assert.ok(f.divergence_wind_speed > f.critical_wind_speed, JSON.stringify(f.divergence_wind_speed));
+  const line = await page.getByTestId('result-line').textContent();
+  assert.match(line, /^U_F = [\d.]+ m\/s · U_d = [\d.]+ m\/s · f_F = /, line);
+  // The line quotes the last speed the branches reached: from 2 to 95 in steps of 2 the sweep
+  // ends exactly at 95 (flutter::wind_speeds adds `to`), the review's 94 notwithstanding.
+  await page.locator('[name="wind_speed.from"]').fill('2');
+  await page.locator('[name="wind_speed.to"]').fill('95');
+  await page.locator('[name="wind_speed.step"]').fill('2');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.match(await page.getByTestId('result-line').textContent(), /^no flutter up to 95 m\/s · plots$/);
+  // An upper bound pinned keeps its "(at most)" (the result line's rule, one helper).
+  await page.evaluate(() => {
+    const r = window.stripflutter.state.result.flutter;
+    Object.assign(r, { critical_wind_speed: 90, critical_source: 'upper_bound' });
+  });
+  await page.getByTestId('pin-baseline').click();
+  assert.match(await page.locator('#baseline-status').textContent(), /^Baseline pinned: U_F = 90 m\/s \(at most\)\./);
+});
+
+test('the study offers the suggestions that apply, fields left at their default included: plate-section has four', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('plate-section');
+  // section.elastic_axis and section.torsion_damping_ratio are absent from the example (their
+  // defaults, 0, apply); the core's study reads them (study.rs base_value), so they are offered.
+  const model = await page.evaluate(() => window.stripflutter.form.toModel().model);
+  assert.equal(model.section.elastic_axis, undefined);
+  const offered = await page.evaluate(() => [...document.querySelectorAll('#study-field optgroup:first-child option')].map((o) => o.textContent.split(':')[0]));
+  assert.deepEqual(offered, ['section.heave_frequency_hz', 'section.mass', 'section.elastic_axis', 'section.torsion_damping_ratio']);
+});
+
+test('the size warning counts a cross-section deck as the engine does: its nodal lines, not mesh.strips', async ({ page, url }) => {
+  await open(page, url, QUIET);
+  await page.getByTestId('preset').selectOption('box-girder');
+  const set = (mesh) =>
+    page.evaluate((mesh) => {
+      const s = window.stripflutter;
+      const m = s.form.toModel().model;
+      m.mesh = { ...m.mesh, ...mesh };
+      s.form.load(m);
+      document.getElementById('model-form').dispatchEvent(new Event('input', { bubbles: true }));
+    }, mesh);
+  // The box: 5 nodes and plates of 2, 2, 1, 4, 1 strips, so 5 + (1 + 1 + 0 + 3 + 0) = 10 nodal
+  // lines; at 200 sections 4 x 10 x 203 = 8120 unknowns, above 6000 (mesh.strips plays no part).
+  await set({ sections: 200, strips: 1 });
+  await page.waitForFunction(() => !document.getElementById('size-warning').hidden);
+  assert.equal(await page.getByTestId('size-warning').textContent(), 'Too large to run: 8120 unknowns, above the limit of 6000 (fewer strips or sections).');
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'invalid');
+  // A large mesh.strips left on the box (the page's flat-plate count: 4 x 101 x 19 = 7676) is no
+  // refusal: 4 x 10 x 19 = 760 unknowns, and it runs.
+  await set({ sections: 16, strips: 100 });
+  await page.getByTestId('run').click();
+  assert.equal(await waitRun(page), 'done');
+  assert.equal(await page.getByTestId('size-warning').isHidden(), true, await page.getByTestId('size-warning').textContent());
 });

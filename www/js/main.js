@@ -9,7 +9,7 @@ import { Plots, download } from './plots.js';
 import { formatValue } from './numbers.js';
 import { setupTeach } from './teach/index.js';
 import { compileWasm, workerUrl, singleFile } from './assets.js';
-import { $ } from './dom.js';
+import { $, flutterHeadline } from './dom.js';
 import { setupModal } from './modal.js';
 import { setupSection } from './section/index.js';
 import { BeamDeckEditor } from './section/beam.js';
@@ -21,7 +21,7 @@ const DEFAULT_PRESET = 'seed-plate';
 
 // `preset`: the example the form was loaded from (null for a file or a link); `edited`: the user
 // has changed the model since, so it is theirs (no longer named or described as the example).
-const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null, follow: null, followReset: null };
+const state = { result: null, modes: null, model: null, running: false, runId: 0, started: false, preset: null, edited: false, section: null, follow: null, followReset: null, followLoaded: null };
 
 // ---------------------------------------------------------------- messages
 
@@ -185,8 +185,10 @@ export function estimateCost(model) {
   if (!model?.deck) return null;
   const strips = Number(m.strips ?? fields.defaultValue('mesh.strips'));
   const sections = Number(m.sections ?? fields.defaultValue('mesh.sections'));
-  const n = 4 * (strips + 1) * (sections + 3);
-  const kd = 12 * (strips + 1) + 16;
+  // The unknowns as the engine's size limit counts them (a cross-section's nodal lines are its
+  // nodes and plate strips, not mesh.strips); the flat-plate count only where it gives none.
+  const n = sf.modelUnknowns(JSON.stringify(model)) ?? 4 * (strips + 1) * (sections + 3);
+  const kd = 12 * (n / (4 * (sections + 3))) + 16;
   const w = model.wind_speed ?? {};
   const [from, to, step] = ['from', 'to', 'step'].map((k) => Number(w[k] ?? fields.defaultValue(`wind_speed.${k}`)));
   const speeds = Math.max(1, Math.floor((to - from) / step) + 1 || 150);
@@ -369,6 +371,7 @@ function loadModel(model, { description = '', preset = null } = {}) {
   setStatus('');
   state.follow = null;
   state.followReset = null;
+  state.followLoaded = form.toModel().model;
   state.preset = preset;
   state.edited = false;
   $('preset-description').textContent = description || model?.description || '';
@@ -433,6 +436,8 @@ async function runAnalysis({ reveal = false } = {}) {
   document.body.dataset.run = 'running';
   setStatus('Computing natural modes…');
   try {
+    await recordLoadedShapes(model);
+    if (id !== state.runId) return;
     const out = await engine.call('analyse', [JSON.stringify(model)], (f) => {
       if (id !== state.runId) return;
       $('progress').value = f;
@@ -488,13 +493,14 @@ async function runAnalysis({ reveal = false } = {}) {
 /**
  * `analysis.modes` names a deck's modes by number, and a number names another mode once the
  * structure changes (the seed plate made a box girder: its mode 4 is no longer torsion 1). The
- * page keeps the shapes a list named when it was first run (`state.follow`: {list, shapes}); a
+ * page keeps the shapes a list named when it was loaded with a model or first run (`state.follow`:
+ * {list, shapes}; see `recordLoadedShapes`); a
  * later run of the same list that finds other shapes at those numbers returns the field to the
  * default (heave and torsion modes up to the first torsion) and runs again, and the result says
  * why (`state.followReset`: {list, was, now}). Typing in the field starts a new list.
  */
 function followedModesMoved(model, modes) {
-  const list = model.deck && Array.isArray(model.analysis?.modes) && model.analysis.modes.every(Number.isInteger) ? model.analysis.modes : null;
+  const list = followedList(model);
   if (!list) return false;
   const shapes = list.map((n) => modes.find((m) => m.number === n)?.shape ?? null);
   const f = state.follow;
@@ -511,12 +517,36 @@ function followedModesMoved(model, modes) {
   return true;
 }
 
+/**
+ * A list that came with a loaded model (an example, a file, a link) names that model's modes: when
+ * the structure changed before the list's first run, its shapes are taken from the model as it
+ * was loaded (`state.followLoaded`), so that the run below compares against them, not against the
+ * changed structure's.
+ */
+async function recordLoadedShapes(model) {
+  const loaded = state.followLoaded;
+  const list = followedList(model);
+  if (!list || state.follow || !loaded || followedList(loaded)?.join() !== list.join()) return;
+  const strip = (m) => JSON.stringify({ ...m, analysis: undefined, wind_speed: undefined });
+  if (strip(loaded) === strip(model)) return;
+  try {
+    const r = await engine.call('modes', [JSON.stringify(loaded)]);
+    state.follow = { list, shapes: list.map((n) => r.modes.find((m) => m.number === n)?.shape ?? null) };
+  } catch {
+    // The loaded model does not build (it was being edited): its first run records the list.
+  }
+}
+
+/** A deck model's `analysis.modes` when it is a list of mode numbers, else null. */
+function followedList(model) {
+  return model?.deck && Array.isArray(model.analysis?.modes) && model.analysis.modes.every(Number.isInteger) ? model.analysis.modes : null;
+}
+
 /** The compact result under Run (shown on phones): U_F, f_F and a link to the plots. */
 function renderResultLine(r, model) {
   const f = r.flutter;
   const line = $('result-line');
-  const to = model.wind_speed?.to ?? fields.defaultValue('wind_speed.to');
-  const speed = f.critical_wind_speed != null ? `U_F = ${formatValue(f.critical_wind_speed, 5)} m/s${f.critical_source === 'upper_bound' ? ' (at most)' : ''}` : `no flutter up to ${to} m/s`;
+  const speed = flutterHeadline(f);
   const freq = f.critical_frequency_hz != null ? ` · f_F = ${formatValue(f.critical_frequency_hz, 4)} Hz` : '';
   const link = Object.assign(document.createElement('a'), { href: '#plots-card', textContent: 'plots' });
   link.dataset.testid = 'result-line-plots';
@@ -797,6 +827,7 @@ function restore(s) {
   form.load(s.formModel);
   state.follow = null;
   state.followReset = null;
+  state.followLoaded = form.toModel().model;
   state.preset = s.preset;
   state.edited = s.edited;
   $('preset').value = s.selector;
@@ -952,6 +983,7 @@ async function main() {
     if (ev.target.name === 'analysis.modes' && ev.isTrusted) {
       state.follow = null;
       state.followReset = null;
+      state.followLoaded = null;
     }
   });
   buffeting = setupBuffeting({
