@@ -478,3 +478,34 @@ fn static_coefficients_in_another_sign_convention_are_warned_about() {
     let plate = run_json(&stripflutter::model::examples::example("hodges-pierce").unwrap());
     assert!(!plate["warnings"].to_string().contains("static_coefficients"), "{}", plate["warnings"]);
 }
+
+/// Review H1: a section whose static moment slope (5 per radian, quasi-steady derivatives)
+/// diverges at U_D = 50.9 m/s (`U_D = sqrt(k_alpha / (1/2 rho B^2 C_M'))` with `k_alpha =
+/// I (2 pi 0.3)^2`: 50.88 m/s) and does not flutter in the sweep: above U_D there is no
+/// stationary response (`K_s - K_ae` has a negative eigenvalue) though `H(omega)` is finite, so
+/// no RMS and a note naming U_D.
+#[test]
+fn no_rms_at_or_above_divergence() {
+    let model = json!({"section": {"width": 30.0, "mass": 20000.0, "mass_moment": 2.0e6, "heave_frequency_hz": 0.2, "torsion_frequency_hz": 0.3,
+                                   "heave_damping_ratio": 0.005, "torsion_damping_ratio": 0.05},
+        "air_density": 1.22, "wind_speed": {"from": 5.0, "to": 120.0, "step": 1.0},
+        "derivatives": {"quasi_steady": {"depth_ratio": 0.1, "drag": 0.5, "lift_slope": 0.0, "moment_slope": 5.0}},
+        "buffeting": {"wind_speeds": [20, 40, 60, 80, 100],
+            "turbulence": {"intensity": {"u": 0.1, "w": 0.05}, "length_scale": {"u": 200.0, "w": 20.0}},
+            "static_coefficients": {"depth_ratio": 0.1, "drag": 0.5, "lift_slope": 0.0, "moment_slope": 5.0}}});
+    let r = run_json(&model);
+    let ud = r["flutter"]["divergence_wind_speed"].as_f64().unwrap();
+    let closed = (2.0e6 * (2.0 * std::f64::consts::PI * 0.3_f64).powi(2) / (0.5 * 1.22 * 30.0 * 30.0 * 5.0)).sqrt();
+    assert!((ud / closed - 1.0).abs() < DIVERGENCE_SEARCH, "U_D {ud} against {closed}");
+    let t = &r["buffeting"]["points"][0]["rms"]["torsion"];
+    assert!(t[0].is_number() && t[1].is_number(), "{t}");
+    for i in 2..5 {
+        assert!(t[i].is_null(), "torsion RMS above U_D = {ud}: {t}");
+    }
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains("U = 60 m/s: at or above the run's static divergence speed U_D = 50.88 m/s"), "{notes}");
+}
+
+/// The divergence speed's search resolves U_D to about 1e-4 (bisection on the sweep's grid);
+/// the quasi-steady moment is exactly `C_M'` at every K, so the closed form holds to that.
+const DIVERGENCE_SEARCH: f64 = 1e-3;

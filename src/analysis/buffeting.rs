@@ -1,7 +1,9 @@
 //! The buffeting part of a run ([`crate::buffeting`]) on the run's own system: a section's
 //! degrees of freedom, a modal model's chosen modes, a deck's chosen natural modes (the
-//! multi-mode basis, also when the flutter sweep is full-mode), with the flutter speed the run
-//! found. A deck's modes are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the
+//! multi-mode basis, also when the flutter sweep is full-mode). The response exists only below
+//! the system's flutter speed U_F and static divergence speed U_D: the run's, or, for a
+//! full-mode run, those of the chosen modes' own multi-mode system (its sweep over the run's
+//! wind speeds), the system `H(omega)` is built from. A deck's modes are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the
 //! load integrated exactly between the samples; a modal model's shapes are linear between its
 //! nodes, as its flutter integrals take them.
 //!
@@ -21,6 +23,12 @@ use crate::buffeting::{self, Geometry, Span};
 /// of a quarter wave).
 pub const SAMPLES_PER_SECTION: usize = 8;
 
+/// The stability limits of the buffeting are the run's flutter and divergence speeds ...
+const RUN_LIMIT: &str = "the run's";
+/// ... except for a full-mode deck run, whose buffeting is computed on the chosen modes: then that
+/// basis's own multi-mode flutter and divergence speeds limit it.
+const BASIS_LIMIT: &str = "the chosen modes' (the buffeting's multi-mode basis)";
+
 /// Reduced frequency `K = B omega / U` at which the derivatives' static limits are compared with
 /// the static slopes (a table: its top row's reduced velocity instead).
 const HIGH_VELOCITY_K: f64 = 0.05;
@@ -30,6 +38,7 @@ const HIGH_VELOCITY_K: f64 = 0.05;
 pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&DeckSetup>) -> Result<()> {
     let Some(input) = &model.buffeting else { return Ok(()) };
     let flutter_speed = run.flutter.critical_wind_speed;
+    let divergence_speed = run.flutter.divergence_wind_speed;
     let at_mid = |lo: f64, hi: f64| if input.positions.is_empty() { vec![0.5 * (lo + hi)] } else { input.positions.clone() };
     let result = match (&model.section, &model.modal, setup) {
         (Some(section), _, _) => {
@@ -47,6 +56,8 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 points: vec![(0.0, unit)],
                 lateral: n == 3,
                 flutter_speed,
+                divergence_speed,
+                limit_source: RUN_LIMIT,
                 sweep_to: model.wind_speed.to,
                 mode_frequencies_hz: run.modes.iter().map(|m| m.frequency_hz).collect(),
             };
@@ -84,6 +95,8 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 points,
                 lateral: true,
                 flutter_speed,
+                divergence_speed,
+                limit_source: RUN_LIMIT,
                 sweep_to: model.wind_speed.to,
                 mode_frequencies_hz: used.iter().map(|&k| m.modes[k - 1].frequency_hz).collect(),
             };
@@ -116,6 +129,18 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 })
                 .collect();
             run.warnings.extend(sign_warnings(model, &forces, width)?);
+            // The response is computed on the chosen modes: with a full-mode flutter sweep its
+            // stability limits are that basis's own (its multi-mode sweep and divergence), not the
+            // full-mode U_F, U_D of another system.
+            let limit = match model.analysis.method {
+                Method::MultiMode => (flutter_speed, divergence_speed, RUN_LIMIT),
+                Method::FullMode => {
+                    let speeds = crate::flutter::wind_speeds(model.wind_speed.from, model.wind_speed.to, model.wind_speed.step);
+                    let sweep = sweep_of(model, &system, &modal_starts(&used), &speeds, &mut |_| true);
+                    let divergence = system.divergence_speed()?.filter(|u| *u <= model.wind_speed.to);
+                    (sweep.critical.as_ref().map(|c| c.wind_speed), divergence, BASIS_LIMIT)
+                }
+            };
             let geometry = Geometry {
                 system: &system,
                 width,
@@ -124,7 +149,9 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 span: Span::Nodes { positions, shapes },
                 points,
                 lateral: true,
-                flutter_speed,
+                flutter_speed: limit.0,
+                divergence_speed: limit.1,
+                limit_source: limit.2,
                 sweep_to: model.wind_speed.to,
                 mode_frequencies_hz: frequencies,
             };

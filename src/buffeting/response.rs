@@ -45,8 +45,14 @@ pub struct Geometry<'a> {
     pub points: Vec<(f64, [DVector<f64>; 3])>,
     /// Whether the model has a lateral degree of freedom (else `lateral` is left out).
     pub lateral: bool,
-    /// The flutter speed U_F [m/s] (its `critical_wind_speed`), if any.
+    /// The flutter speed U_F [m/s] of the system the response is computed on, if any.
     pub flutter_speed: Option<f64>,
+    /// The static divergence speed U_D [m/s] of that system, if any: above it `K_s - K_ae` is
+    /// not positive definite and no stationary response exists, though `H(omega)` is finite.
+    pub divergence_speed: Option<f64>,
+    /// Which analysis these two speeds come from, named in the notes (`the run's`, or `the chosen
+    /// modes' multi-mode` when the run's flutter is full-mode on another basis).
+    pub limit_source: &'static str,
     /// The highest wind speed of the flutter sweep U_1 [m/s]: above it stability is unchecked.
     pub sweep_to: f64,
     /// The frequencies of the modes the response is computed on f [Hz] (the default grid's ends).
@@ -158,7 +164,7 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
     let t = &input.turbulence;
     let components = [(Component::U, t.intensity.u, t.length_scale.u, t.coherence_decay.map(|c| c.u)), (Component::W, t.intensity.w, t.length_scale.w, t.coherence_decay.map(|c| c.w))];
     let speeds = &input.wind_speeds;
-    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && u <= g.sweep_to;
+    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && g.divergence_speed.is_none_or(|ud| u < ud) && u <= g.sweep_to;
     let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
     let mut notes = Vec::new();
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
@@ -177,9 +183,18 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         g.points.iter().map(|(_, s)| std::array::from_fn(|d| s[d].map(|x| Complex::new(x, 0.0)))).collect();
     for &u in speeds {
         if !below(u) {
-            notes.push(match g.flutter_speed.filter(|&uf| u >= uf) {
-                Some(uf) => format!("U = {u} m/s: at or above the flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"),
-                None => format!(
+            let source = g.limit_source;
+            let flutter = g.flutter_speed.filter(|&uf| u >= uf);
+            let divergence = g.divergence_speed.filter(|&ud| u >= ud);
+            notes.push(match (flutter, divergence) {
+                (Some(uf), Some(ud)) if ud < uf => format!(
+                    "U = {u} m/s: at or above {source} static divergence speed U_D = {ud:.2} m/s, where there is no stationary response: no RMS"
+                ),
+                (Some(uf), _) => format!("U = {u} m/s: at or above {source} flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"),
+                (None, Some(ud)) => format!(
+                    "U = {u} m/s: at or above {source} static divergence speed U_D = {ud:.2} m/s, where there is no stationary response: no RMS"
+                ),
+                (None, None) => format!(
                     "U = {u} m/s: above the flutter sweep (wind_speed.to = {} m/s), where stability was not checked: no RMS (raise wind_speed.to)",
                     g.sweep_to
                 ),
