@@ -166,10 +166,18 @@ fn spectra_integrate_to_the_variance() {
             }
             let integral = s * h / 3.0;
             // von Karman's published constants (70.8, 755.2, 283.2) normalise it to 1 - 4e-5.
-            assert!((integral / (sigma * sigma) - 1.0).abs() < 2e-4, "{kind:?} {c:?}: {}", integral / (sigma * sigma));
+            assert!((integral / (sigma * sigma) - 1.0).abs() < SPECTRUM_NORMALISATION, "{kind:?} {c:?}: {}", integral / (sigma * sigma));
         }
     }
 }
+
+/// `int S df / sigma^2 - 1`: von Karman's rounded constants leave 4e-5, the quadrature and its
+/// tails 1e-5; 2e-4 bounds both with room for the Kaimal form's own normalisation.
+const SPECTRUM_NORMALISATION: f64 = 2e-4;
+
+/// The benchmark's spectra are given to 3 digits (5.26, and wawi's 7.2139 to 5): 5e-3 is half a
+/// unit of the third digit of 5.26 relative, the precision of the reference.
+const BENCHMARK_DIGITS: f64 = 5e-3;
 
 /// The benchmark's spectrum value (IABSE report, in wawi's test_mean_speed_45): S_w = 5.26
 /// m^2/s^2/Hz at 45 m/s, 0.278 Hz, I_w 0.05, L_w 20 m (to the 3 digits given); S_u = 7.2139.
@@ -177,8 +185,8 @@ fn spectra_integrate_to_the_variance() {
 fn von_karman_at_the_benchmark_point() {
     let sw = spectrum(Spectrum::VonKarman, Component::W, 0.05 * 45.0, 20.0, 45.0, 0.278);
     let su = spectrum(Spectrum::VonKarman, Component::U, 0.10 * 45.0, 200.0, 45.0, 0.278);
-    assert!((sw - 5.2599).abs() < 5e-3 * 5.2599, "{sw}");
-    assert!((su - 7.2139).abs() < 5e-3 * 7.2139, "{su}");
+    assert!((sw - 5.2599).abs() < BENCHMARK_DIGITS * 5.2599, "{sw}");
+    assert!((su - 7.2139).abs() < BENCHMARK_DIGITS * 7.2139, "{su}");
 }
 
 /// Tolerance of the single-degree-of-freedom closed form: the grid has 20 frequencies per
@@ -227,7 +235,7 @@ fn rms_is_proportional_to_intensity() {
     for d in ["lateral", "vertical", "torsion"] {
         let (a, b) = (series(&once["buffeting"]["points"][0]["rms"][d]), series(&twice["buffeting"]["points"][0]["rms"][d]));
         for (x, y) in a.iter().zip(&b) {
-            assert!((y / x - 2.0).abs() < 1e-12, "{d}: {x} -> {y}");
+            assert!((y / x - 2.0).abs() < ROUND_OFF, "{d}: {x} -> {y}");
         }
     }
 }
@@ -255,7 +263,7 @@ fn full_coherence_is_the_section() {
         for p in 0..3 {
             let y = series(&b["buffeting"]["points"][p]["rms"][d]);
             for (u, v) in x.iter().zip(&y) {
-                assert!((v / u - 1.0).abs() < 1e-9, "{d} at point {p}: section {u}, modal {v}");
+                assert!((v / u - 1.0).abs() < SAME_SYSTEM, "{d} at point {p}: section {u}, modal {v}");
             }
         }
     }
@@ -285,7 +293,7 @@ fn mirrored_positions_respond_alike() {
         for (i, j) in [(0, 1), (2, 3)] {
             let (a, b) = (series(&p[i]["rms"][d]), series(&p[j]["rms"][d]));
             for (x, y) in a.iter().zip(&b) {
-                assert!((x / y - 1.0).abs() < 1e-9, "{d}: {x} and {y}");
+                assert!((x / y - 1.0).abs() < SAME_SYSTEM, "{d}: {x} and {y}");
             }
         }
     }
@@ -509,3 +517,55 @@ fn no_rms_at_or_above_divergence() {
 /// The divergence speed's search resolves U_D to about 1e-4 (bisection on the sweep's grid);
 /// the quasi-steady moment is exactly `C_M'` at every K, so the closed form holds to that.
 const DIVERGENCE_SEARCH: f64 = 1e-3;
+
+/// Review M1: a full-mode deck run computes its buffeting on the chosen modes; the limit is the
+/// lower of that basis's own stability speeds and the whole system's. The seed plate followed
+/// on its first two modes (no torsion: the basis neither flutters nor diverges) diverges on
+/// all unknowns at 119.86 m/s: 125 m/s gets no RMS, the note naming the run's U_D.
+#[test]
+fn full_mode_buffeting_stops_at_the_lower_limit() {
+    let mut model = stripflutter::model::examples::example("seed-plate-full").unwrap();
+    model["analysis"]["modes"] = json!([1, 2]);
+    model["buffeting"]["wind_speeds"] = json!([40.0, 125.0]);
+    let r = run_json(&model);
+    let ud = r["flutter"]["divergence_wind_speed"].as_f64().expect("full-mode divergence");
+    assert!(ud < 125.0, "{ud}");
+    let v = &r["buffeting"]["points"][0]["rms"]["vertical"];
+    assert!(v[0].is_number() && v[1].is_null(), "{v}");
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains(&format!("at or above the run's static divergence speed U_D = {ud:.2} m/s")), "{notes}");
+}
+
+/// Review L1: a given `spectra_wind_speed` at or above flutter (11a: U_F = 77.24 m/s) gets no
+/// spectra and a note saying so, not a silent absence.
+#[test]
+fn spectra_wind_speed_above_flutter_is_noted() {
+    let mut model = iabse_11a(&[45.0, 80.0]);
+    model["buffeting"]["spectra_wind_speed"] = json!(80.0);
+    model["buffeting"]["frequency_hz"]["count"] = json!(400);
+    let r = run_json(&model);
+    assert!(r["buffeting"]["spectra"].is_null());
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains("buffeting.spectra_wind_speed = 80 m/s: no stationary response there"), "{notes}");
+}
+
+/// Review L3: peaks left out for one reason give one note, not one per position, component and
+/// speed: 11a over T = 1 s (nu T below e for both components at all three speeds: 6 values).
+#[test]
+fn peak_notes_are_one_per_reason() {
+    let mut model = iabse_11a(&[15.0, 30.0, 45.0]);
+    model["buffeting"]["duration_s"] = json!(1.0);
+    model["buffeting"]["frequency_hz"]["count"] = json!(400);
+    let r = run_json(&model);
+    let notes: Vec<String> = r["buffeting"]["notes"].as_array().unwrap().iter().map(|n| n.as_str().unwrap().to_string()).collect();
+    let peak: Vec<&String> = notes.iter().filter(|n| n.contains("Davenport")).collect();
+    assert_eq!(peak.len(), 1, "{notes:?}");
+    assert!(peak[0].contains("no peak at 6 ") && peak[0].contains("torsion, vertical"), "{}", peak[0]);
+    assert!(r["buffeting"]["points"][0]["peak"]["vertical"][2].is_null());
+}
+
+/// Exact scaling (the load spectrum is `sigma^2` times a fixed shape): only round-off differs.
+const ROUND_OFF: f64 = 1e-12;
+/// The same system computed two ways (a fully coherent span against the section; mirrored
+/// positions): the same sums in another order and the modes' own solver tolerance, 1e-9.
+const SAME_SYSTEM: f64 = 1e-9;

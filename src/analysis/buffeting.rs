@@ -1,9 +1,9 @@
 //! The buffeting part of a run ([`crate::buffeting`]) on the run's own system: a section's
 //! degrees of freedom, a modal model's chosen modes, a deck's chosen natural modes (the
 //! multi-mode basis, also when the flutter sweep is full-mode). The response exists only below
-//! the system's flutter speed U_F and static divergence speed U_D: the run's, or, for a
-//! full-mode run, those of the chosen modes' own multi-mode system (its sweep over the run's
-//! wind speeds), the system `H(omega)` is built from. A deck's modes are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the
+//! the system's flutter speed U_F and static divergence speed U_D: the run's and, for a
+//! full-mode run, also those of the chosen modes' own multi-mode system (its sweep over the
+//! run's wind speeds), the system `H(omega)` is built from; the lower limits. A deck's modes are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the
 //! load integrated exactly between the samples; a modal model's shapes are linear between its
 //! nodes, as its flutter integrals take them.
 //!
@@ -25,8 +25,8 @@ pub const SAMPLES_PER_SECTION: usize = 8;
 
 /// The stability limits of the buffeting are the run's flutter and divergence speeds ...
 const RUN_LIMIT: &str = "the run's";
-/// ... except for a full-mode deck run, whose buffeting is computed on the chosen modes: then that
-/// basis's own multi-mode flutter and divergence speeds limit it.
+/// ... and, for a full-mode deck run, whose buffeting is computed on the chosen modes, that
+/// basis's own multi-mode flutter and divergence speeds, named when they are the lower.
 const BASIS_LIMIT: &str = "the chosen modes' (the buffeting's multi-mode basis)";
 
 /// Reduced frequency `K = B omega / U` at which the derivatives' static limits are compared with
@@ -130,15 +130,24 @@ pub(super) fn run_buffeting(model: &Model, run: &mut RunResult, setup: Option<&D
                 .collect();
             run.warnings.extend(sign_warnings(model, &forces, width)?);
             // The response is computed on the chosen modes: with a full-mode flutter sweep its
-            // stability limits are that basis's own (its multi-mode sweep and divergence), not the
-            // full-mode U_F, U_D of another system.
+            // stability limits are also that basis's own (its multi-mode sweep and divergence):
+            // the lower of those and the full-mode U_F, U_D.
             let limit = match model.analysis.method {
                 Method::MultiMode => (flutter_speed, divergence_speed, RUN_LIMIT),
                 Method::FullMode => {
                     let speeds = crate::flutter::wind_speeds(model.wind_speed.from, model.wind_speed.to, model.wind_speed.step);
                     let sweep = sweep_of(model, &system, &modal_starts(&used), &speeds, &mut |_| true);
                     let divergence = system.divergence_speed()?.filter(|u| *u <= model.wind_speed.to);
-                    (sweep.critical.as_ref().map(|c| c.wind_speed), divergence, BASIS_LIMIT)
+                    let basis = (sweep.critical.as_ref().map(|c| c.wind_speed), divergence);
+                    // The lower of the basis's and the whole system's (either unstable: no
+                    // stationary response), named by where it came from.
+                    let lower = |a: Option<f64>, b: Option<f64>| match (a, b) {
+                        (Some(x), Some(y)) => Some(x.min(y)),
+                        (x, y) => x.or(y),
+                    };
+                    let (uf, ud) = (lower(basis.0, flutter_speed), lower(basis.1, divergence_speed));
+                    let from_basis = lower(uf, ud).is_some() && lower(uf, ud) == lower(basis.0, basis.1) && lower(uf, ud) != lower(flutter_speed, divergence_speed);
+                    (uf, ud, if from_basis { BASIS_LIMIT } else { RUN_LIMIT })
                 }
             };
             let geometry = Geometry {

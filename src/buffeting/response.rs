@@ -146,7 +146,15 @@ pub struct BuffetingResult {
 struct Moments {
     m0: [f64; 3],
     m2: [f64; 3],
+    /// `int |S| df`: the scale a negative `m0` is judged against (rounding or not).
+    abs: [f64; 3],
 }
+
+/// A variance `m0` below `-ROUNDING int |S| df` is not rounding of a zero response (`S_Q` is
+/// positive semi-definite, so every `S_d(f) >= 0` up to rounding): an error, not a clamp. Each
+/// `S_d(f)` is a sum of `n^2` products, so its rounding is a few `n^2` ulp of its terms' scale; 1e-10
+/// leaves room for hundreds of modes.
+const ROUNDING: f64 = 1e-10;
 
 /// The buffeting response of `geometry` to the wind field of `input`.
 pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResult> {
@@ -167,6 +175,12 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
     let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && g.divergence_speed.is_none_or(|ud| u < ud) && u <= g.sweep_to;
     let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
     let mut notes = Vec::new();
+    if let Some(us) = input.spectra_wind_speed.filter(|&us| !speeds.contains(&us) || !below(us)) {
+        notes.push(format!(
+            "buffeting.spectra_wind_speed = {us} m/s: {}: no spectra",
+            if speeds.contains(&us) { "no stationary response there (the notes on that wind speed say why)" } else { "not one of buffeting.wind_speeds" }
+        ));
+    }
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
     let mut spectra: Option<Spectra> = None;
     let nodes = load_shapes[0].nrows();
@@ -263,6 +277,7 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
                         return Err(crate::Error::numerical("buffeting", format!("a non-finite response spectrum at U = {u} m/s, f = {f} Hz")));
                     }
                     acc[p].m0[d] += w * s;
+                    acc[p].abs[d] += w * s.abs();
                     acc[p].m2[d] += w * f * f * s;
                     if keep {
                         kept[p][d].push(s);
@@ -287,6 +302,23 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         }
     }
     let names = ["lateral", "vertical", "torsion"];
+    // A negative variance beyond rounding is an error value.
+    for ((y, _), ms) in g.points.iter().zip(&moments) {
+        for (i, m) in ms.iter().enumerate() {
+            let Some(m) = m else { continue };
+            for d in 0..3 {
+                if m.m0[d] < -ROUNDING * m.abs[d] {
+                    return Err(crate::Error::numerical(
+                        "buffeting",
+                        format!("a negative variance m0 = {:e} of {} at y = {y} m, U = {} m/s (the load spectrum is not positive semi-definite)", m.m0[d], names[d], speeds[i]),
+                    ));
+                }
+            }
+        }
+    }
+    // Peaks left out, one note per reason: (component, position, speed) of each.
+    let mut few_crossings: Vec<(usize, f64, f64, String)> = Vec::new();
+    let mut zero: Vec<(usize, f64, f64)> = Vec::new();
     let points = g
         .points
         .iter()
@@ -295,21 +327,29 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
             let series = |f: &dyn Fn(&Moments, usize) -> Option<f64>| -> [Vec<Option<f64>>; 3] {
                 std::array::from_fn(|d| ms.iter().map(|m| m.as_ref().and_then(|m| f(m, d))).collect())
             };
+            // m0 in [-ROUNDING int |S|, 0): a zero response rounded (checked above).
             let rms = series(&|m, d| Some(m.m0[d].max(0.0).sqrt()));
             let nu = series(&|m, d| (m.m0[d] > 0.0).then(|| (m.m2[d] / m.m0[d]).sqrt()));
             let mut peak: [Vec<Option<f64>>; 3] = Default::default();
             for d in 0..3 {
                 for (i, m) in ms.iter().enumerate() {
+                    let shown = d > 0 || g.lateral;
                     let value = match (m, nu[d][i]) {
                         (Some(m), Some(rate)) => match peak_factor(rate, input.duration_s) {
                             Ok(gf) => Some(gf * m.m0[d].sqrt()),
                             Err(why) => {
-                                if d > 0 || g.lateral {
-                                    notes.push(format!("y = {y} m, {} at U = {} m/s: no peak, {why}", names[d], speeds[i]));
+                                if shown {
+                                    few_crossings.push((d, *y, speeds[i], why));
                                 }
                                 None
                             }
                         },
+                        (Some(_), None) => {
+                            if shown {
+                                zero.push((d, *y, speeds[i]));
+                            }
+                            None
+                        }
                         _ => None,
                     };
                     peak[d].push(value);
@@ -319,6 +359,29 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
             Point { position: *y, rms: motion(rms), peak: motion(peak), crossing_rate_hz: motion(nu) }
         })
         .collect();
+    let which = |d: &[usize]| {
+        let mut c: Vec<&str> = d.iter().map(|&d| names[d]).collect();
+        c.dedup();
+        c.sort();
+        c.dedup();
+        c.join(", ")
+    };
+    if let Some((d, y, u, why)) = few_crossings.first() {
+        notes.push(format!(
+            "no peak at {} (position, component, wind speed) values ({}): Davenport's peak factor needs nu T above e; the first, y = {y} m, {} at U = {u} m/s: {why}",
+            few_crossings.len(),
+            which(&few_crossings.iter().map(|x| x.0).collect::<Vec<_>>()),
+            names[*d]
+        ));
+    }
+    if let Some((d, y, u)) = zero.first() {
+        notes.push(format!(
+            "no peak at {} (position, component, wind speed) values ({}): a zero response has no crossing rate; the first, y = {y} m, {} at U = {u} m/s",
+            zero.len(),
+            which(&zero.iter().map(|x| x.0).collect::<Vec<_>>()),
+            names[*d]
+        ));
+    }
     Ok(BuffetingResult {
         wind_speed: speeds.clone(),
         frequency_hz: Grid {
