@@ -271,7 +271,7 @@ pub const FIELDS: &[Field] = &[
     field("buffeting.static_coefficients.moment", "-", Q::Coefficient, D::Value(0.0), Rule::Finite),
     field("buffeting.static_coefficients.moment_slope", "1/rad", Q::Coefficient, D::Required, Rule::Finite),
     field("buffeting.admittance.decay", "-", Q::Ratio, D::Derived("required with kind = exponential"), Rule::Positive),
-    field("buffeting.frequency_hz.from", "Hz", Q::Frequency, D::Derived("1/100 of the lowest mode frequency"), Rule::Positive),
+    field("buffeting.frequency_hz.from", "Hz", Q::Frequency, D::Derived("1/100 of the lowest mode frequency, or lower so that at most 1 % of each turbulence component's variance lies below it at the lowest wind speed"), Rule::Positive),
     field("buffeting.frequency_hz.to", "Hz", Q::Frequency, D::Derived("twice the highest mode frequency"), Rule::Positive),
     field("buffeting.frequency_hz.count", "-", Q::Count, D::Value(2000.0), Rule::AtLeastOne),
     field("buffeting.positions", "m", Q::Length, D::Derived("mid-span (a section: its one point)"), Rule::Finite),

@@ -569,3 +569,33 @@ const ROUND_OFF: f64 = 1e-12;
 /// The same system computed two ways (a fully coherent span against the section; mirrored
 /// positions): the same sums in another order and the modes' own solver tolerance, 1e-9.
 const SAME_SYSTEM: f64 = 1e-9;
+
+/// Review M4: the default lowest frequency leaves at most [`LOST_SHARE_BOUND`] of the variance
+/// below it. The Great Belt section with every frequency times 5 (lowest mode 0.26 Hz, so 1/100
+/// of it is 2.6 mHz, where `4 L_u f / U` at 15 m/s is 14 % of sigma_u^2): the default `from`
+/// against 1e-6 Hz on the same 8000-point grid to 3 Hz. Before the spectra's floor the lateral
+/// RMS was 1.8 % low (3.6 % of its variance).
+#[test]
+fn the_default_lowest_frequency_loses_at_most_one_percent() {
+    let mut model = stripflutter::model::examples::example("great-belt-section").unwrap();
+    for key in ["heave_frequency_hz", "torsion_frequency_hz", "lateral_frequency_hz"] {
+        let f = model["section"][key].as_f64().unwrap();
+        model["section"][key] = json!(5.0 * f);
+    }
+    model["buffeting"]["wind_speeds"] = json!([15.0]);
+    model["buffeting"]["spectra_wind_speed"] = json!(15.0);
+    model["buffeting"]["frequency_hz"] = json!({"to": 3.0, "count": 8000});
+    let by_default = run_json(&model);
+    model["buffeting"]["frequency_hz"]["from"] = json!(1e-6);
+    let reference = run_json(&model);
+    for d in ["lateral", "vertical", "torsion"] {
+        let got = by_default["buffeting"]["points"][0]["rms"][d][0].as_f64().unwrap();
+        let full = reference["buffeting"]["points"][0]["rms"][d][0].as_f64().unwrap();
+        let lost = 1.0 - (got / full).powi(2);
+        assert!(lost < LOST_SHARE_BOUND, "{d}: {lost:.4} of the variance below f_0 = {}", by_default["buffeting"]["frequency_hz"]["from"]);
+    }
+}
+
+/// The documented bound (`buffeting::LOST_SHARE`, docs/robustness.md): 1 % of each turbulence
+/// component's variance at the lowest wind speed, so at most about that of the response's.
+const LOST_SHARE_BOUND: f64 = 0.01;

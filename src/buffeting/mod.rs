@@ -144,8 +144,15 @@ pub struct FrequencyRange {
 }
 
 /// The default lowest frequency as a fraction of the lowest mode's: 1/100, where the
-/// response is quasi-static (the spectrum below it adds about 1 % of the background variance).
+/// response is quasi-static; lowered further to [`LOST_SHARE`]'s bound from the spectra
+/// ([`Buffeting::quasi_static_floor`]).
 pub const FROM_BELOW_LOWEST: f64 = 0.01;
+/// The share of each turbulence component's variance the default grid may leave below its
+/// lowest frequency f_0, at the lowest wind speed: 1 %. Both spectra are flat at f -> 0,
+/// `S(0) = A sigma^2 L / U` (von Karman `A = 4`; Kaimal `A_u` 6.8, `A_w` 9.4), so the share
+/// below f_0 is `A L f_0 / U` to first order (less: S falls with f), and f_0 is at most
+/// `LOST_SHARE U_min / (A L)` over the components with turbulence.
+pub const LOST_SHARE: f64 = 0.01;
 /// The default highest frequency as a multiple of the highest mode's: 2, past the resonant peak
 /// (beyond it the response falls as `f^-4` times the load spectrum's `f^-5/3`).
 pub const TO_ABOVE_HIGHEST: f64 = 2.0;
@@ -164,16 +171,17 @@ impl Default for FrequencyRange {
 }
 
 impl FrequencyRange {
-    /// `(from, to)` [Hz]: as given, else from the modes' frequencies `modes` [Hz]
-    /// ([`FROM_BELOW_LOWEST`], [`TO_ABOVE_HIGHEST`]).
-    pub fn resolve(&self, modes: &[f64]) -> (f64, f64) {
+    /// `(from, to)` [Hz]: as given, else from the modes' frequencies `modes` [Hz] and the
+    /// spectra's floor `floor` [Hz] ([`FROM_BELOW_LOWEST`] of the lowest mode or `floor`, the
+    /// lower; [`TO_ABOVE_HIGHEST`]).
+    pub fn resolve(&self, modes: &[f64], floor: f64) -> (f64, f64) {
         let (lo, hi) = modes.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), &x| (a.min(x), b.max(x)));
-        (self.from.unwrap_or(FROM_BELOW_LOWEST * lo), self.to.unwrap_or(TO_ABOVE_HIGHEST * hi))
+        (self.from.unwrap_or((FROM_BELOW_LOWEST * lo).min(floor)), self.to.unwrap_or(TO_ABOVE_HIGHEST * hi))
     }
 
-    /// The frequencies f_k [Hz], equally spaced from `from` to `to` (resolved against `modes`).
-    pub fn grid(&self, modes: &[f64]) -> Vec<f64> {
-        let (from, to) = self.resolve(modes);
+    /// The frequencies f_k [Hz], equally spaced from `from` to `to` (resolved against `modes`, `floor`).
+    pub fn grid(&self, modes: &[f64], floor: f64) -> Vec<f64> {
+        let (from, to) = self.resolve(modes, floor);
         let n = self.count.max(2);
         (0..n).map(|k| from + (to - from) * k as f64 / (n - 1) as f64).collect()
     }
@@ -291,6 +299,22 @@ impl Buffeting {
         (e, warnings)
     }
 
+    /// The spectra's bound on the default lowest frequency f_0 [Hz]: `LOST_SHARE U_min / (A L)`
+    /// over the components with turbulence ([`LOST_SHARE`]; infinite without any).
+    pub fn quasi_static_floor(&self) -> f64 {
+        let t = &self.turbulence;
+        let a = |c: spectrum::Component| match t.spectrum {
+            Spectrum::VonKarman => 4.0,
+            Spectrum::Kaimal => if c == spectrum::Component::U { spectrum::KAIMAL_U } else { spectrum::KAIMAL_W },
+        };
+        let u_min = self.wind_speeds.iter().copied().fold(f64::INFINITY, f64::min);
+        [(spectrum::Component::U, t.intensity.u, t.length_scale.u), (spectrum::Component::W, t.intensity.w, t.length_scale.w)]
+            .into_iter()
+            .filter(|&(_, i, l)| i > 0.0 && l > 0.0)
+            .map(|(c, _, l)| LOST_SHARE * u_min / (a(c) * l))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The checks against the modes' frequencies `modes` [Hz] (those the response is computed
     /// on): a given `to` must reach 1.2 times the highest and a given `from` at most half the
     /// lowest, else a mode's resonant response is missed; the step at most half the lowest.
@@ -312,7 +336,7 @@ impl Buffeting {
                 format!("misses the modes: must be at most half the lowest mode frequency ({lo:.4} Hz)"),
             ));
         }
-        let (from, to) = f.resolve(modes);
+        let (from, to) = f.resolve(modes, self.quasi_static_floor());
         let df = (to - from) / (f.count.max(2) - 1) as f64;
         if e.is_empty() && lo.is_finite() && df > 0.5 * lo {
             e.push(FieldError::new(

@@ -166,8 +166,9 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         Span::Unit => DMatrix::from_fn(1, n, |_, j| (0..3).map(|d| g.points[0].1[d][j] * b0[(d, c)]).sum()),
         Span::Nodes { shapes, .. } => shapes[0].clone() * b0[(0, c)] + &shapes[1] * b0[(1, c)] + &shapes[2] * b0[(2, c)],
     });
-    let freqs = input.frequency_hz.grid(&g.mode_frequencies_hz);
-    let (from, to) = input.frequency_hz.resolve(&g.mode_frequencies_hz);
+    let floor = input.quasi_static_floor();
+    let freqs = input.frequency_hz.grid(&g.mode_frequencies_hz, floor);
+    let (from, to) = input.frequency_hz.resolve(&g.mode_frequencies_hz, floor);
     let df = (to - from) / (freqs.len() - 1) as f64;
     let t = &input.turbulence;
     let components = [(Component::U, t.intensity.u, t.length_scale.u, t.coherence_decay.map(|c| c.u)), (Component::W, t.intensity.w, t.length_scale.w, t.coherence_decay.map(|c| c.w))];
@@ -175,11 +176,9 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
     let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && g.divergence_speed.is_none_or(|ud| u < ud) && u <= g.sweep_to;
     let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
     let mut notes = Vec::new();
-    if let Some(us) = input.spectra_wind_speed.filter(|&us| !speeds.contains(&us) || !below(us)) {
-        notes.push(format!(
-            "buffeting.spectra_wind_speed = {us} m/s: {}: no spectra",
-            if speeds.contains(&us) { "no stationary response there (the notes on that wind speed say why)" } else { "not one of buffeting.wind_speeds" }
-        ));
+    // (The validator makes a given spectra_wind_speed one of wind_speeds.)
+    if let Some(us) = input.spectra_wind_speed.filter(|&us| !below(us)) {
+        notes.push(format!("buffeting.spectra_wind_speed = {us} m/s: no stationary response there (the notes on that wind speed say why): no spectra"));
     }
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
     let mut spectra: Option<Spectra> = None;
