@@ -56,11 +56,20 @@ const STEP_11A_TORSION: f64 = 0.20;
 /// 11c and 2a: 15 % on every RMS (the participants' 5-15 %, torsion 10-20 %); 2a at quarter span: [`STEP_2A_QUARTER_TORSION`].
 const STEP_11C: f64 = 0.15;
 
-/// The spectra at 0.234 and 0.278 Hz lie on the flank and top of the in-wind torsion peak, which
-/// moves with the in-wind torsion frequency (this tool's flutter speed with exact C(k) is 77.24
-/// m/s, the benchmark's 77.45): 15 % there (measured: -11.7 % vertical at 0.278 Hz, +10.8 %
-/// torsion at 0.234 Hz), the RMS tolerances elsewhere.
-const SPECTRUM_NEAR_TORSION: f64 = 0.15;
+/// The 11a response spectra at 45 m/s away from the in-wind torsion peak (0.001 to 0.2 Hz and
+/// 0.35 Hz): wawi's own `test_response_spectra` tolerance, rtol 5 % (measured here at most +3.6 %,
+/// torsion at 0.2 Hz).
+const SPECTRUM_OFF_PEAK: f64 = 0.05;
+/// On the in-wind torsion peak (0.234, 0.278 and 0.3 Hz, inside [`PEAK_BAND_HZ`]) this tool's
+/// measured error, not the benchmark's spread: -12.1 % torsion and -11.7 % vertical at 0.278 Hz,
+/// +10.8 % torsion at 0.234 Hz, -7.4 % torsion at 0.3 Hz; 13 % bounds them. The peak's values
+/// there move with its frequency, and this tool's flutter speed with exact C(k) (77.24 m/s)
+/// differs from the benchmark's (77.45) by 0.27 %, which is the likely cause (not shown here:
+/// wawi holds 5 % on these points too).
+const SPECTRUM_NEAR_TORSION: f64 = 0.13;
+/// The frequencies [Hz] treated as on the in-wind torsion peak (still-air 0.278 Hz, half-power
+/// width widened by the aerodynamic damping at 45 m/s).
+const PEAK_BAND_HZ: std::ops::Range<f64> = 0.23..0.31;
 
 fn within(what: &str, got: f64, expected: f64, tolerance: f64) {
     let e = (got - expected).abs() / expected.abs();
@@ -92,8 +101,8 @@ fn iabse_step_11a_flat_plate_section() {
     let torsion = [0.115, 0.108, 0.0846, 0.00155, 0.285, 1.11, 0.706, 0.152, 0.0207];
     for (i, fk) in at.iter().enumerate() {
         let k = f.iter().position(|x| (x - fk).abs() < 1e-9).unwrap();
-        let resonant = (0.2..0.3).contains(fk);
-        let (tv, tt) = if resonant { (SPECTRUM_NEAR_TORSION, SPECTRUM_NEAR_TORSION) } else { (STEP_11A_VERTICAL, STEP_11A_TORSION) };
+        let tolerance = if PEAK_BAND_HZ.contains(fk) { SPECTRUM_NEAR_TORSION } else { SPECTRUM_OFF_PEAK };
+        let (tv, tt) = (tolerance, tolerance);
         within(&format!("11a S_z at {fk} Hz"), sv[k], vertical[i], tv);
         within(&format!("11a S_theta (B/2)^2 at {fk} Hz"), st[k] * HALF_WIDTH * HALF_WIDTH, torsion[i], tt);
     }
