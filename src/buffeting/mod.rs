@@ -23,8 +23,11 @@
 //! lateral, vertical, torsion, all one-sided per Hz (Strømmen, *Theory of Bridge Aerodynamics*,
 //! 2nd ed. 2010, Ch. 6-7; Jain, Jones & Scanlan, J. Wind Eng. Ind. Aerodyn. 60 (1996) 69-80).
 //! `sigma^2 = int S df` and `m2 = int f^2 S df` by the trapezoid rule on a linear frequency grid,
-//! the peak by Davenport's factor ([`peak`]). At or above the flutter speed there is no
-//! stationary response: no RMS (`null`), with a note naming the flutter speed.
+//! the peak by Davenport's factor ([`peak`]). At or above the flutter speed U_F, or the static
+//! divergence speed U_D (where `K_s - K_ae` is no longer positive definite though `H(omega)` is
+//! finite), there is no stationary response: no RMS (`null`), with a note naming the lower.
+//! The grid's default lowest frequency leaves at most [`LOST_SHARE`] of each turbulence
+//! component's variance below it.
 
 pub mod coherence;
 pub mod load;
@@ -207,7 +210,7 @@ pub struct Buffeting {
     /// given; absent: mid-span. A section has one point.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub positions: Vec<f64>,
-    /// Wind speed U [m/s] of the response spectra in the result; absent: the highest below flutter.
+    /// Wind speed U [m/s] of the response spectra in the result; absent: the highest below flutter and divergence.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spectra_wind_speed: Option<f64>,
     /// Duration T [s] of the expected peak.

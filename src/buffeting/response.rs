@@ -133,10 +133,10 @@ pub struct BuffetingResult {
     pub duration_s: f64,
     /// The response at each position.
     pub points: Vec<Point>,
-    /// Response spectra at `spectra.wind_speed`; absent when every wind speed is at or above flutter.
+    /// Response spectra at `spectra.wind_speed`; absent when no wind speed (or not the given one) has a stationary response.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<Spectra>,
-    /// Why a value is `null` (a wind speed at or above flutter, a peak factor that does not apply).
+    /// Why a value is `null` (a wind speed at or above flutter or divergence, a peak factor that does not apply, spectra not given).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
 }
