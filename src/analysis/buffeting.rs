@@ -3,9 +3,10 @@
 //! multi-mode basis, also when the flutter sweep is full-mode). The response exists only below
 //! the system's flutter speed U_F and static divergence speed U_D: the run's and, for a
 //! full-mode run, also those of the chosen modes' own multi-mode system (its sweep over the
-//! run's wind speeds), the system `H(omega)` is built from; the lower limits. A deck's modes are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the
-//! load integrated exactly between the samples; a modal model's shapes are linear between its
-//! nodes, as its flutter integrals take them.
+//! run's wind speeds), the system `H(omega)` is built from; the lower limits. A deck's modes
+//! are sampled at [`SAMPLES_PER_SECTION`] points per spline section, the load integrated
+//! exactly between the samples; a modal model's shapes are linear between its nodes, as its
+//! flutter integrals take them.
 //!
 //! The static coefficients and the derivatives describe one section, so their high-reduced-
 //! velocity limits must agree: `K^2 A3 -> C_M'`, `K^2 H3 -> C_L'` (notes Sec. 5: the flat plate's

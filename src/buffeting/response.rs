@@ -360,7 +360,6 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         .collect();
     let which = |d: &[usize]| {
         let mut c: Vec<&str> = d.iter().map(|&d| names[d]).collect();
-        c.dedup();
         c.sort();
         c.dedup();
         c.join(", ")
