@@ -56,11 +56,20 @@ const STEP_11A_TORSION: f64 = 0.20;
 /// 11c and 2a: 15 % on every RMS (the participants' 5-15 %, torsion 10-20 %); 2a at quarter span: [`STEP_2A_QUARTER_TORSION`].
 const STEP_11C: f64 = 0.15;
 
-/// The spectra at 0.234 and 0.278 Hz lie on the flank and top of the in-wind torsion peak, which
-/// moves with the in-wind torsion frequency (this tool's flutter speed with exact C(k) is 77.24
-/// m/s, the benchmark's 77.45): 15 % there (measured: -11.7 % vertical at 0.278 Hz, +10.8 %
-/// torsion at 0.234 Hz), the RMS tolerances elsewhere.
-const SPECTRUM_NEAR_TORSION: f64 = 0.15;
+/// The 11a response spectra at 45 m/s away from the in-wind torsion peak (0.001 to 0.2 Hz and
+/// 0.35 Hz): wawi's own `test_response_spectra` tolerance, rtol 5 % (measured here at most +3.6 %,
+/// torsion at 0.2 Hz).
+const SPECTRUM_OFF_PEAK: f64 = 0.05;
+/// On the in-wind torsion peak (0.234, 0.278 and 0.3 Hz, inside [`PEAK_BAND_HZ`]) this tool's
+/// measured error, not the benchmark's spread: -12.1 % torsion and -11.7 % vertical at 0.278 Hz,
+/// +10.8 % torsion at 0.234 Hz, -7.4 % torsion at 0.3 Hz; 13 % bounds them. The peak's values
+/// there move with its frequency, and this tool's flutter speed with exact C(k) (77.24 m/s)
+/// differs from the benchmark's (77.45) by 0.27 %, which is the likely cause (not shown here:
+/// wawi holds 5 % on these points too).
+const SPECTRUM_NEAR_TORSION: f64 = 0.13;
+/// The frequencies [Hz] treated as on the in-wind torsion peak (still-air 0.278 Hz, half-power
+/// width widened by the aerodynamic damping at 45 m/s).
+const PEAK_BAND_HZ: std::ops::Range<f64> = 0.23..0.31;
 
 fn within(what: &str, got: f64, expected: f64, tolerance: f64) {
     let e = (got - expected).abs() / expected.abs();
@@ -92,8 +101,8 @@ fn iabse_step_11a_flat_plate_section() {
     let torsion = [0.115, 0.108, 0.0846, 0.00155, 0.285, 1.11, 0.706, 0.152, 0.0207];
     for (i, fk) in at.iter().enumerate() {
         let k = f.iter().position(|x| (x - fk).abs() < 1e-9).unwrap();
-        let resonant = (0.2..0.3).contains(fk);
-        let (tv, tt) = if resonant { (SPECTRUM_NEAR_TORSION, SPECTRUM_NEAR_TORSION) } else { (STEP_11A_VERTICAL, STEP_11A_TORSION) };
+        let tolerance = if PEAK_BAND_HZ.contains(fk) { SPECTRUM_NEAR_TORSION } else { SPECTRUM_OFF_PEAK };
+        let (tv, tt) = (tolerance, tolerance);
         within(&format!("11a S_z at {fk} Hz"), sv[k], vertical[i], tv);
         within(&format!("11a S_theta (B/2)^2 at {fk} Hz"), st[k] * HALF_WIDTH * HALF_WIDTH, torsion[i], tt);
     }
@@ -166,10 +175,18 @@ fn spectra_integrate_to_the_variance() {
             }
             let integral = s * h / 3.0;
             // von Karman's published constants (70.8, 755.2, 283.2) normalise it to 1 - 4e-5.
-            assert!((integral / (sigma * sigma) - 1.0).abs() < 2e-4, "{kind:?} {c:?}: {}", integral / (sigma * sigma));
+            assert!((integral / (sigma * sigma) - 1.0).abs() < SPECTRUM_NORMALISATION, "{kind:?} {c:?}: {}", integral / (sigma * sigma));
         }
     }
 }
+
+/// `int S df / sigma^2 - 1`: von Karman's rounded constants leave 4e-5, the quadrature and its
+/// tails 1e-5; 2e-4 bounds both with room for the Kaimal form's own normalisation.
+const SPECTRUM_NORMALISATION: f64 = 2e-4;
+
+/// The benchmark's spectra are given to 3 digits (5.26, and wawi's 7.2139 to 5): 5e-3 is half a
+/// unit of the third digit of 5.26 relative, the precision of the reference.
+const BENCHMARK_DIGITS: f64 = 5e-3;
 
 /// The benchmark's spectrum value (IABSE report, in wawi's test_mean_speed_45): S_w = 5.26
 /// m^2/s^2/Hz at 45 m/s, 0.278 Hz, I_w 0.05, L_w 20 m (to the 3 digits given); S_u = 7.2139.
@@ -177,8 +194,8 @@ fn spectra_integrate_to_the_variance() {
 fn von_karman_at_the_benchmark_point() {
     let sw = spectrum(Spectrum::VonKarman, Component::W, 0.05 * 45.0, 20.0, 45.0, 0.278);
     let su = spectrum(Spectrum::VonKarman, Component::U, 0.10 * 45.0, 200.0, 45.0, 0.278);
-    assert!((sw - 5.2599).abs() < 5e-3 * 5.2599, "{sw}");
-    assert!((su - 7.2139).abs() < 5e-3 * 7.2139, "{su}");
+    assert!((sw - 5.2599).abs() < BENCHMARK_DIGITS * 5.2599, "{sw}");
+    assert!((su - 7.2139).abs() < BENCHMARK_DIGITS * 7.2139, "{su}");
 }
 
 /// Tolerance of the single-degree-of-freedom closed form: the grid has 20 frequencies per
@@ -227,7 +244,7 @@ fn rms_is_proportional_to_intensity() {
     for d in ["lateral", "vertical", "torsion"] {
         let (a, b) = (series(&once["buffeting"]["points"][0]["rms"][d]), series(&twice["buffeting"]["points"][0]["rms"][d]));
         for (x, y) in a.iter().zip(&b) {
-            assert!((y / x - 2.0).abs() < 1e-12, "{d}: {x} -> {y}");
+            assert!((y / x - 2.0).abs() < ROUND_OFF, "{d}: {x} -> {y}");
         }
     }
 }
@@ -255,7 +272,7 @@ fn full_coherence_is_the_section() {
         for p in 0..3 {
             let y = series(&b["buffeting"]["points"][p]["rms"][d]);
             for (u, v) in x.iter().zip(&y) {
-                assert!((v / u - 1.0).abs() < 1e-9, "{d} at point {p}: section {u}, modal {v}");
+                assert!((v / u - 1.0).abs() < SAME_SYSTEM, "{d} at point {p}: section {u}, modal {v}");
             }
         }
     }
@@ -285,7 +302,7 @@ fn mirrored_positions_respond_alike() {
         for (i, j) in [(0, 1), (2, 3)] {
             let (a, b) = (series(&p[i]["rms"][d]), series(&p[j]["rms"][d]));
             for (x, y) in a.iter().zip(&b) {
-                assert!((x / y - 1.0).abs() < 1e-9, "{d}: {x} and {y}");
+                assert!((x / y - 1.0).abs() < SAME_SYSTEM, "{d}: {x} and {y}");
             }
         }
     }
@@ -478,3 +495,116 @@ fn static_coefficients_in_another_sign_convention_are_warned_about() {
     let plate = run_json(&stripflutter::model::examples::example("hodges-pierce").unwrap());
     assert!(!plate["warnings"].to_string().contains("static_coefficients"), "{}", plate["warnings"]);
 }
+
+/// Review H1: a section whose static moment slope (5 per radian, quasi-steady derivatives)
+/// diverges at U_D = 50.9 m/s (`U_D = sqrt(k_alpha / (1/2 rho B^2 C_M'))` with `k_alpha =
+/// I (2 pi 0.3)^2`: 50.88 m/s) and does not flutter in the sweep: above U_D there is no
+/// stationary response (`K_s - K_ae` has a negative eigenvalue) though `H(omega)` is finite, so
+/// no RMS and a note naming U_D.
+#[test]
+fn no_rms_at_or_above_divergence() {
+    let model = json!({"section": {"width": 30.0, "mass": 20000.0, "mass_moment": 2.0e6, "heave_frequency_hz": 0.2, "torsion_frequency_hz": 0.3,
+                                   "heave_damping_ratio": 0.005, "torsion_damping_ratio": 0.05},
+        "air_density": 1.22, "wind_speed": {"from": 5.0, "to": 120.0, "step": 1.0},
+        "derivatives": {"quasi_steady": {"depth_ratio": 0.1, "drag": 0.5, "lift_slope": 0.0, "moment_slope": 5.0}},
+        "buffeting": {"wind_speeds": [20, 40, 60, 80, 100],
+            "turbulence": {"intensity": {"u": 0.1, "w": 0.05}, "length_scale": {"u": 200.0, "w": 20.0}},
+            "static_coefficients": {"depth_ratio": 0.1, "drag": 0.5, "lift_slope": 0.0, "moment_slope": 5.0}}});
+    let r = run_json(&model);
+    let ud = r["flutter"]["divergence_wind_speed"].as_f64().unwrap();
+    let closed = (2.0e6 * (2.0 * std::f64::consts::PI * 0.3_f64).powi(2) / (0.5 * 1.22 * 30.0 * 30.0 * 5.0)).sqrt();
+    assert!((ud / closed - 1.0).abs() < DIVERGENCE_SEARCH, "U_D {ud} against {closed}");
+    let t = &r["buffeting"]["points"][0]["rms"]["torsion"];
+    assert!(t[0].is_number() && t[1].is_number(), "{t}");
+    for i in 2..5 {
+        assert!(t[i].is_null(), "torsion RMS above U_D = {ud}: {t}");
+    }
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains("U = 60 m/s: at or above the run's static divergence speed U_D = 50.88 m/s"), "{notes}");
+}
+
+/// The divergence speed's search resolves U_D to about 1e-4 (bisection on the sweep's grid);
+/// the quasi-steady moment is exactly `C_M'` at every K, so the closed form holds to that.
+const DIVERGENCE_SEARCH: f64 = 1e-3;
+
+/// Review M1: a full-mode deck run computes its buffeting on the chosen modes; the limit is the
+/// lower of that basis's own stability speeds and the whole system's. The seed plate followed
+/// on its first two modes (no torsion: the basis neither flutters nor diverges) diverges on
+/// all unknowns at 119.86 m/s: 125 m/s gets no RMS, the note naming the run's U_D.
+#[test]
+fn full_mode_buffeting_stops_at_the_lower_limit() {
+    let mut model = stripflutter::model::examples::example("seed-plate-full").unwrap();
+    model["analysis"]["modes"] = json!([1, 2]);
+    model["buffeting"]["wind_speeds"] = json!([40.0, 125.0]);
+    let r = run_json(&model);
+    let ud = r["flutter"]["divergence_wind_speed"].as_f64().expect("full-mode divergence");
+    assert!(ud < 125.0, "{ud}");
+    let v = &r["buffeting"]["points"][0]["rms"]["vertical"];
+    assert!(v[0].is_number() && v[1].is_null(), "{v}");
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains(&format!("at or above the run's static divergence speed U_D = {ud:.2} m/s")), "{notes}");
+}
+
+/// Review L1: a given `spectra_wind_speed` at or above flutter (11a: U_F = 77.24 m/s) gets no
+/// spectra and a note saying so, not a silent absence.
+#[test]
+fn spectra_wind_speed_above_flutter_is_noted() {
+    let mut model = iabse_11a(&[45.0, 80.0]);
+    model["buffeting"]["spectra_wind_speed"] = json!(80.0);
+    model["buffeting"]["frequency_hz"]["count"] = json!(400);
+    let r = run_json(&model);
+    assert!(r["buffeting"]["spectra"].is_null());
+    let notes = r["buffeting"]["notes"].to_string();
+    assert!(notes.contains("buffeting.spectra_wind_speed = 80 m/s: no stationary response there"), "{notes}");
+}
+
+/// Review L3: peaks left out for one reason give one note, not one per position, component and
+/// speed: 11a over T = 1 s (nu T below e for both components at all three speeds: 6 values).
+#[test]
+fn peak_notes_are_one_per_reason() {
+    let mut model = iabse_11a(&[15.0, 30.0, 45.0]);
+    model["buffeting"]["duration_s"] = json!(1.0);
+    model["buffeting"]["frequency_hz"]["count"] = json!(400);
+    let r = run_json(&model);
+    let notes: Vec<String> = r["buffeting"]["notes"].as_array().unwrap().iter().map(|n| n.as_str().unwrap().to_string()).collect();
+    let peak: Vec<&String> = notes.iter().filter(|n| n.contains("Davenport")).collect();
+    assert_eq!(peak.len(), 1, "{notes:?}");
+    assert!(peak[0].contains("no peak at 6 ") && peak[0].contains("torsion, vertical"), "{}", peak[0]);
+    assert!(r["buffeting"]["points"][0]["peak"]["vertical"][2].is_null());
+}
+
+/// Exact scaling (the load spectrum is `sigma^2` times a fixed shape): only round-off differs.
+const ROUND_OFF: f64 = 1e-12;
+/// The same system computed two ways (a fully coherent span against the section; mirrored
+/// positions): the same sums in another order and the modes' own solver tolerance, 1e-9.
+const SAME_SYSTEM: f64 = 1e-9;
+
+/// Review M4: the default lowest frequency leaves at most [`LOST_SHARE_BOUND`] of the variance
+/// below it. The Great Belt section with every frequency times 5 (lowest mode 0.26 Hz, so 1/100
+/// of it is 2.6 mHz, where `4 L_u f / U` at 15 m/s is 14 % of sigma_u^2): the default `from`
+/// against 1e-6 Hz on the same 8000-point grid to 3 Hz. Before the spectra's floor the lateral
+/// RMS was 1.8 % low (3.6 % of its variance).
+#[test]
+fn the_default_lowest_frequency_loses_at_most_one_percent() {
+    let mut model = stripflutter::model::examples::example("great-belt-section").unwrap();
+    for key in ["heave_frequency_hz", "torsion_frequency_hz", "lateral_frequency_hz"] {
+        let f = model["section"][key].as_f64().unwrap();
+        model["section"][key] = json!(5.0 * f);
+    }
+    model["buffeting"]["wind_speeds"] = json!([15.0]);
+    model["buffeting"]["spectra_wind_speed"] = json!(15.0);
+    model["buffeting"]["frequency_hz"] = json!({"to": 3.0, "count": 8000});
+    let by_default = run_json(&model);
+    model["buffeting"]["frequency_hz"]["from"] = json!(1e-6);
+    let reference = run_json(&model);
+    for d in ["lateral", "vertical", "torsion"] {
+        let got = by_default["buffeting"]["points"][0]["rms"][d][0].as_f64().unwrap();
+        let full = reference["buffeting"]["points"][0]["rms"][d][0].as_f64().unwrap();
+        let lost = 1.0 - (got / full).powi(2);
+        assert!(lost < LOST_SHARE_BOUND, "{d}: {lost:.4} of the variance below f_0 = {}", by_default["buffeting"]["frequency_hz"]["from"]);
+    }
+}
+
+/// The documented bound (`buffeting::LOST_SHARE`, docs/robustness.md): 1 % of each turbulence
+/// component's variance at the lowest wind speed, so at most about that of the response's.
+const LOST_SHARE_BOUND: f64 = 0.01;

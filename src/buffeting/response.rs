@@ -45,8 +45,14 @@ pub struct Geometry<'a> {
     pub points: Vec<(f64, [DVector<f64>; 3])>,
     /// Whether the model has a lateral degree of freedom (else `lateral` is left out).
     pub lateral: bool,
-    /// The flutter speed U_F [m/s] (its `critical_wind_speed`), if any.
+    /// The flutter speed U_F [m/s] of the system the response is computed on, if any.
     pub flutter_speed: Option<f64>,
+    /// The static divergence speed U_D [m/s] of that system, if any: above it `K_s - K_ae` is
+    /// not positive definite and no stationary response exists, though `H(omega)` is finite.
+    pub divergence_speed: Option<f64>,
+    /// Which analysis these two speeds come from, named in the notes (`the run's`, or `the chosen
+    /// modes' multi-mode` when the run's flutter is full-mode on another basis).
+    pub limit_source: &'static str,
     /// The highest wind speed of the flutter sweep U_1 [m/s]: above it stability is unchecked.
     pub sweep_to: f64,
     /// The frequencies of the modes the response is computed on f [Hz] (the default grid's ends).
@@ -127,10 +133,10 @@ pub struct BuffetingResult {
     pub duration_s: f64,
     /// The response at each position.
     pub points: Vec<Point>,
-    /// Response spectra at `spectra.wind_speed`; absent when every wind speed is at or above flutter.
+    /// Response spectra at `spectra.wind_speed`; absent when no wind speed (or not the given one) has a stationary response.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<Spectra>,
-    /// Why a value is `null` (a wind speed at or above flutter, a peak factor that does not apply).
+    /// Why a value is `null` (a wind speed at or above flutter or divergence, a peak factor that does not apply, spectra not given).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
 }
@@ -140,7 +146,15 @@ pub struct BuffetingResult {
 struct Moments {
     m0: [f64; 3],
     m2: [f64; 3],
+    /// `int |S| df`: the scale a negative `m0` is judged against (rounding or not).
+    abs: [f64; 3],
 }
+
+/// A variance `m0` below `-ROUNDING int |S| df` is not rounding of a zero response (`S_Q` is
+/// positive semi-definite, so every `S_d(f) >= 0` up to rounding): an error, not a clamp. Each
+/// `S_d(f)` is a sum of `n^2` products, so its rounding is a few `n^2` ulp of its terms' scale; 1e-10
+/// leaves room for hundreds of modes.
+const ROUNDING: f64 = 1e-10;
 
 /// The buffeting response of `geometry` to the wind field of `input`.
 pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResult> {
@@ -152,15 +166,20 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         Span::Unit => DMatrix::from_fn(1, n, |_, j| (0..3).map(|d| g.points[0].1[d][j] * b0[(d, c)]).sum()),
         Span::Nodes { shapes, .. } => shapes[0].clone() * b0[(0, c)] + &shapes[1] * b0[(1, c)] + &shapes[2] * b0[(2, c)],
     });
-    let freqs = input.frequency_hz.grid(&g.mode_frequencies_hz);
-    let (from, to) = input.frequency_hz.resolve(&g.mode_frequencies_hz);
+    let floor = input.quasi_static_floor();
+    let freqs = input.frequency_hz.grid(&g.mode_frequencies_hz, floor);
+    let (from, to) = input.frequency_hz.resolve(&g.mode_frequencies_hz, floor);
     let df = (to - from) / (freqs.len() - 1) as f64;
     let t = &input.turbulence;
     let components = [(Component::U, t.intensity.u, t.length_scale.u, t.coherence_decay.map(|c| c.u)), (Component::W, t.intensity.w, t.length_scale.w, t.coherence_decay.map(|c| c.w))];
     let speeds = &input.wind_speeds;
-    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && u <= g.sweep_to;
+    let below = |u: f64| g.flutter_speed.is_none_or(|uf| u < uf) && g.divergence_speed.is_none_or(|ud| u < ud) && u <= g.sweep_to;
     let spectra_speed = input.spectra_wind_speed.or_else(|| speeds.iter().copied().filter(|&u| below(u)).reduce(f64::max));
     let mut notes = Vec::new();
+    // (The validator makes a given spectra_wind_speed one of wind_speeds.)
+    if let Some(us) = input.spectra_wind_speed.filter(|&us| !below(us)) {
+        notes.push(format!("buffeting.spectra_wind_speed = {us} m/s: no stationary response there (the notes on that wind speed say why): no spectra"));
+    }
     let mut moments: Vec<Vec<Option<Moments>>> = vec![Vec::new(); g.points.len()];
     let mut spectra: Option<Spectra> = None;
     let nodes = load_shapes[0].nrows();
@@ -177,9 +196,18 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         g.points.iter().map(|(_, s)| std::array::from_fn(|d| s[d].map(|x| Complex::new(x, 0.0)))).collect();
     for &u in speeds {
         if !below(u) {
-            notes.push(match g.flutter_speed.filter(|&uf| u >= uf) {
-                Some(uf) => format!("U = {u} m/s: at or above the flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"),
-                None => format!(
+            let source = g.limit_source;
+            let flutter = g.flutter_speed.filter(|&uf| u >= uf);
+            let divergence = g.divergence_speed.filter(|&ud| u >= ud);
+            notes.push(match (flutter, divergence) {
+                (Some(uf), Some(ud)) if ud < uf => format!(
+                    "U = {u} m/s: at or above {source} static divergence speed U_D = {ud:.2} m/s, where there is no stationary response: no RMS"
+                ),
+                (Some(uf), _) => format!("U = {u} m/s: at or above {source} flutter speed U_F = {uf:.2} m/s, where there is no stationary response: no RMS"),
+                (None, Some(ud)) => format!(
+                    "U = {u} m/s: at or above {source} static divergence speed U_D = {ud:.2} m/s, where there is no stationary response: no RMS"
+                ),
+                (None, None) => format!(
                     "U = {u} m/s: above the flutter sweep (wind_speed.to = {} m/s), where stability was not checked: no RMS (raise wind_speed.to)",
                     g.sweep_to
                 ),
@@ -248,6 +276,7 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
                         return Err(crate::Error::numerical("buffeting", format!("a non-finite response spectrum at U = {u} m/s, f = {f} Hz")));
                     }
                     acc[p].m0[d] += w * s;
+                    acc[p].abs[d] += w * s.abs();
                     acc[p].m2[d] += w * f * f * s;
                     if keep {
                         kept[p][d].push(s);
@@ -272,6 +301,23 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
         }
     }
     let names = ["lateral", "vertical", "torsion"];
+    // A negative variance beyond rounding is an error value.
+    for ((y, _), ms) in g.points.iter().zip(&moments) {
+        for (i, m) in ms.iter().enumerate() {
+            let Some(m) = m else { continue };
+            for d in 0..3 {
+                if m.m0[d] < -ROUNDING * m.abs[d] {
+                    return Err(crate::Error::numerical(
+                        "buffeting",
+                        format!("a negative variance m0 = {:e} of {} at y = {y} m, U = {} m/s (the load spectrum is not positive semi-definite)", m.m0[d], names[d], speeds[i]),
+                    ));
+                }
+            }
+        }
+    }
+    // Peaks left out, one note per reason: (component, position, speed) of each.
+    let mut few_crossings: Vec<(usize, f64, f64, String)> = Vec::new();
+    let mut zero: Vec<(usize, f64, f64)> = Vec::new();
     let points = g
         .points
         .iter()
@@ -280,21 +326,29 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
             let series = |f: &dyn Fn(&Moments, usize) -> Option<f64>| -> [Vec<Option<f64>>; 3] {
                 std::array::from_fn(|d| ms.iter().map(|m| m.as_ref().and_then(|m| f(m, d))).collect())
             };
+            // m0 in [-ROUNDING int |S|, 0): a zero response rounded (checked above).
             let rms = series(&|m, d| Some(m.m0[d].max(0.0).sqrt()));
             let nu = series(&|m, d| (m.m0[d] > 0.0).then(|| (m.m2[d] / m.m0[d]).sqrt()));
             let mut peak: [Vec<Option<f64>>; 3] = Default::default();
             for d in 0..3 {
                 for (i, m) in ms.iter().enumerate() {
+                    let shown = d > 0 || g.lateral;
                     let value = match (m, nu[d][i]) {
                         (Some(m), Some(rate)) => match peak_factor(rate, input.duration_s) {
                             Ok(gf) => Some(gf * m.m0[d].sqrt()),
                             Err(why) => {
-                                if d > 0 || g.lateral {
-                                    notes.push(format!("y = {y} m, {} at U = {} m/s: no peak, {why}", names[d], speeds[i]));
+                                if shown {
+                                    few_crossings.push((d, *y, speeds[i], why));
                                 }
                                 None
                             }
                         },
+                        (Some(_), None) => {
+                            if shown {
+                                zero.push((d, *y, speeds[i]));
+                            }
+                            None
+                        }
                         _ => None,
                     };
                     peak[d].push(value);
@@ -304,6 +358,28 @@ pub fn buffeting(input: &Buffeting, geometry: &Geometry) -> Result<BuffetingResu
             Point { position: *y, rms: motion(rms), peak: motion(peak), crossing_rate_hz: motion(nu) }
         })
         .collect();
+    let which = |d: &[usize]| {
+        let mut c: Vec<&str> = d.iter().map(|&d| names[d]).collect();
+        c.sort();
+        c.dedup();
+        c.join(", ")
+    };
+    if let Some((d, y, u, why)) = few_crossings.first() {
+        notes.push(format!(
+            "no peak at {} (position, component, wind speed) values ({}): Davenport's peak factor needs nu T above e; the first, y = {y} m, {} at U = {u} m/s: {why}",
+            few_crossings.len(),
+            which(&few_crossings.iter().map(|x| x.0).collect::<Vec<_>>()),
+            names[*d]
+        ));
+    }
+    if let Some((d, y, u)) = zero.first() {
+        notes.push(format!(
+            "no peak at {} (position, component, wind speed) values ({}): a zero response has no crossing rate; the first, y = {y} m, {} at U = {u} m/s",
+            zero.len(),
+            which(&zero.iter().map(|x| x.0).collect::<Vec<_>>()),
+            names[*d]
+        ));
+    }
     Ok(BuffetingResult {
         wind_speed: speeds.clone(),
         frequency_hz: Grid {
