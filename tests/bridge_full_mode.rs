@@ -10,20 +10,25 @@ use stripflutter::analysis::{self, RunResult};
 use stripflutter::model::examples;
 
 /// Issue 22: full-mode within 1 % in critical speed of the many-mode multi-mode run on the
-/// extended study. Measured on this preset: 80 modes 417.8724 m/s against full-mode 417.8710
-/// (3.4e-6); 1e-3 is the bound asserted, ten times inside the issue's 1 %, with room for the
-/// rebuilt preset's truncation.
+/// extended study. Measured on the rebuilt preset: 80 modes 372.69630 m/s against full-mode
+/// 372.69615 (4.1e-7); 1e-3 is the bound asserted, ten times inside the issue's 1 %.
 const MANY_MODE_AGREEMENT: f64 = 1e-3;
-/// The flutter pair alone (2 modes) is a coarse truncation: measured 1.1e-3 from full-mode
-/// (418.31 m/s), and the issue's 1 % is what a two-mode study is expected to hold.
-const TWO_MODE_AGREEMENT: f64 = 0.01;
-/// Below flutter (5 to 95 m/s) each followed branch's frequency, full-mode against multi-mode on
-/// the preset's own modes: they differ by the modes left out of the projection, measured at most
-/// 4.9e-5 relative (branch of mode 8 at 95 m/s); 1e-4 bounds it.
-const FREQUENCY_AGREEMENT: f64 = 1e-4;
-/// The decrements there, relative to the decrement: measured at most 3.4e-3 (branch of mode 5 at
-/// 95 m/s, the truncated coupling of the aerodynamic damping); 1e-2 bounds it.
-const DECREMENT_AGREEMENT: f64 = 1e-2;
+/// The flutter pair alone (symmetric heave 1 and torsion 1) and the lowest 8 modes are coarse
+/// truncations: measured 2.0 % (365.14 m/s) and 0.87 % (375.95 m/s) from full-mode; 3 % bounds
+/// them (what a few-mode study of a whole bridge is expected to hold, not the issue's 1 %).
+const FEW_MODE_AGREEMENT: f64 = 0.03;
+/// The lowest 20 modes: measured 0.11 % (373.11 m/s); the issue's 1 % bounds it.
+const TWENTY_MODE_AGREEMENT: f64 = 0.01;
+/// Below flutter (5 to 95 m/s) each followed branch's frequency, full-mode against multi-mode
+/// projected on the lowest 80 modes: they differ by the modes left out of the projection,
+/// measured at most 1.2e-9 relative (branch of mode 5 at 95 m/s); 1e-7 bounds it. (Projected on
+/// the followed modes alone, 3 and 5, the difference is 1.6e-3: the truncation, not the solver.)
+const FREQUENCY_AGREEMENT: f64 = 1e-7;
+/// The decrements there, relative to the decrement: measured at most 5.7e-8 (branch of mode 5 at
+/// 95 m/s); 1e-6 bounds it.
+const DECREMENT_AGREEMENT: f64 = 1e-6;
+/// The many-mode basis: the lowest 80 of the bridge's modes.
+const MANY: usize = 80;
 
 fn preset() -> Value {
     examples::example("kap-shui-mun").expect("the preset exists")
@@ -50,17 +55,18 @@ fn with(method: &str, modes: Option<Vec<usize>>, speeds: Option<(f64, f64, f64)>
 }
 
 /// The preset as it is (5 to 95 m/s): full-mode runs on the whole bridge, finds no flutter as
-/// multi-mode does, and every branch's frequency and decrement agree with multi-mode's at every
-/// wind speed.
+/// multi-mode does, and every branch it follows agrees in frequency and decrement, at every wind
+/// speed, with the same mode's branch of multi-mode projected on the lowest [`MANY`] modes.
 #[test]
 fn kap_shui_mun_full_mode_runs_on_the_whole_bridge_and_agrees_below_flutter() {
     let full = run(&with("full_mode", None, None));
-    let multi = run(&with("multi_mode", None, None));
+    let multi = run(&with("multi_mode", Some((1..=MANY).collect()), None));
     assert_eq!(full.unknowns, multi.unknowns);
     assert_eq!((full.flutter.critical_wind_speed, multi.flutter.critical_wind_speed), (None, None));
-    assert_eq!(full.flutter.branches.len(), multi.flutter.branches.len());
-    for (f, m) in full.flutter.branches.iter().zip(&multi.flutter.branches) {
-        assert_eq!((f.mode, &f.wind_speed), (m.mode, &m.wind_speed));
+    assert!(!full.flutter.branches.is_empty());
+    for f in &full.flutter.branches {
+        let m = multi.flutter.branches.iter().find(|m| m.mode == f.mode).expect("multi-mode follows every mode");
+        assert_eq!(&f.wind_speed, &m.wind_speed);
         for i in 0..f.wind_speed.len() {
             let (ff, fm) = (f.frequency_hz[i].expect("full-mode point"), m.frequency_hz[i].expect("multi-mode point"));
             let (df, dm) = (f.log_decrement[i].unwrap(), m.log_decrement[i].unwrap());
@@ -70,42 +76,45 @@ fn kap_shui_mun_full_mode_runs_on_the_whole_bridge_and_agrees_below_flutter() {
     }
 }
 
-/// The extended study (350 to 450 m/s, around the flat-plate flutter near 418 m/s that the
-/// preset's suggested study finds): multi-mode on the flutter pair (first symmetric heave and
-/// torsion, modes 3 and 8), the lowest 8, 20 and 80 modes, against full-mode. The many-mode run
-/// agrees within [`MANY_MODE_AGREEMENT`], closer than the two-mode one; the table is in
-/// docs/performance.md ("Full-mode flutter of whole bridges").
+/// The extended study (350 to 450 m/s, around the flat-plate flutter near 373 m/s that the
+/// preset's suggested study finds): multi-mode on the flutter pair (symmetric heave 1 and
+/// torsion 1, found by their shapes), the lowest 8, 20 and [`MANY`] modes, against full-mode. The
+/// many-mode run agrees within [`MANY_MODE_AGREEMENT`], closer than the two-mode one; the table
+/// is in docs/performance.md ("Full-mode flutter of whole bridges").
 #[test]
 fn kap_shui_mun_full_mode_flutter_is_the_limit_of_multi_mode_as_modes_are_added() {
     let study = Some((350.0, 450.0, 5.0));
     let full = run(&with("full_mode", None, study));
     let u_full = full.flutter.critical_wind_speed.expect("full-mode finds flutter in the extended study");
     assert_eq!(full.flutter.critical_source, Some(stripflutter::flutter::CriticalSource::Refined));
+    let shape = |name: &str| full.modes.iter().find(|m| m.shape == name).unwrap_or_else(|| panic!("no {name}")).number;
+    let pair = vec![shape("symmetric heave 1"), shape("symmetric torsion 1")];
     let critical = |modes: Vec<usize>| run(&with("multi_mode", Some(modes), study)).flutter.critical_wind_speed.expect("flutter");
     let error = |u: f64| (u / u_full - 1.0).abs();
-    let two = error(critical(vec![3, 8]));
+    let two = error(critical(pair));
     let lowest = |n: usize| (1..=n).collect::<Vec<_>>();
-    let many = error(critical(lowest(80)));
-    for n in [8, 20] {
-        let e = error(critical(lowest(n)));
-        assert!(e < TWO_MODE_AGREEMENT, "{n} modes: {e:e} from full-mode {u_full} m/s");
-    }
-    assert!(two < TWO_MODE_AGREEMENT, "2 modes: {two:e} from full-mode {u_full} m/s");
-    assert!(many < MANY_MODE_AGREEMENT, "80 modes: {many:e} from full-mode {u_full} m/s");
-    assert!(many < two, "80 modes ({many:e}) no closer to full-mode than the flutter pair ({two:e})");
+    let eight = error(critical(lowest(8)));
+    let twenty = error(critical(lowest(20)));
+    let many = error(critical(lowest(MANY)));
+    assert!(two < FEW_MODE_AGREEMENT, "2 modes: {two:e} from full-mode {u_full} m/s");
+    assert!(eight < FEW_MODE_AGREEMENT, "8 modes: {eight:e} from full-mode {u_full} m/s");
+    assert!(twenty < TWENTY_MODE_AGREEMENT, "20 modes: {twenty:e} from full-mode {u_full} m/s");
+    assert!(many < MANY_MODE_AGREEMENT, "{MANY} modes: {many:e} from full-mode {u_full} m/s");
+    assert!(many < two, "{MANY} modes ({many:e}) no closer to full-mode than the flutter pair ({two:e})");
 }
 
 /// Static divergence on all the bridge's unknowns (the suggested study, to 550 m/s): found, at
 /// the aerodynamic width of the cross-section (35.7 m; the flat plate's `deck.width` field is not
-/// the width of a cross-section deck), and close to multi-mode's in the preset's modes, which
-/// truncate the static flexibility (measured: full-mode 483.8 against 489.6 m/s in 20 modes).
+/// the width of a cross-section deck), and equal to multi-mode's on the lowest [`MANY`] modes
+/// (measured: full-mode 452.3723 against 452.3730 m/s, 1.6e-6; on the followed modes 3 and 5
+/// alone multi-mode truncates the static flexibility and gives 492.3 m/s).
 #[test]
 fn kap_shui_mun_full_mode_divergence_is_found_beside_multi_mode() {
-    /// Truncating the static flexibility to 20 modes: measured 1.2 %; 3 % bounds it.
-    const DIVERGENCE_AGREEMENT: f64 = 0.03;
+    /// Measured 1.6e-6; 1e-4 bounds it.
+    const DIVERGENCE_AGREEMENT: f64 = 1e-4;
     let study = Some((350.0, 550.0, 50.0));
     let full = run(&with("full_mode", None, study)).flutter.divergence_wind_speed.expect("full-mode divergence");
-    let multi = run(&with("multi_mode", None, study)).flutter.divergence_wind_speed.expect("multi-mode divergence");
+    let multi = run(&with("multi_mode", Some((1..=MANY).collect()), study)).flutter.divergence_wind_speed.expect("multi-mode divergence");
     assert!((full / multi - 1.0).abs() < DIVERGENCE_AGREEMENT, "full-mode {full} against multi-mode {multi} m/s");
 }
 

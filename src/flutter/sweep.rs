@@ -598,8 +598,10 @@ fn continue_branch(
         let (predicted, start) = predict(&nodes, target, reuse);
         let base = &nodes[nodes.len() - 1].1;
         let attempt = solve_point_with(system, target, predicted, &start, shift);
-        if lost_ends && matches!(attempt, Err(PointFailure::LostFrequency)) {
-            return Err(PointFailure::LostFrequency);
+        if lost_ends {
+            if let Err(PointFailure::LostFrequency(root)) = attempt {
+                return Err(PointFailure::LostFrequency(root));
+            }
         }
         let ok = match &attempt {
             Ok(p) => mac(system, &p.vector, &base.vector).is_ok_and(|m| m >= CONTINUITY_MAC),
