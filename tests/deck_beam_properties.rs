@@ -123,3 +123,20 @@ fn unreachable_beam_properties_are_named() {
     assert!(list.iter().any(|e| e.field == "deck.thickness" && e.rule.contains("flat plate")), "{list:?}");
     assert!(list.iter().any(|e| e.field == "deck.width"), "{list:?}");
 }
+
+/// Near the soft wall's G_s = 0 the box opens and warping, not G J, carries its torsion
+/// (measured before the refusal: J = 0.1 m4 gave torsion 1 at -7 %, 0.01 at +33 %, 0.001 at
+/// +223 % of Saint-Venant's). The built box's Vlasov warping constant here is about 163 m6, so
+/// `(pi/L)^2 E Gamma / (G J) = 0.116` at J = 0.1 m4 (beyond 0.0404, 2 % on the frequency): refused
+/// with the least J this span accepts.
+#[test]
+fn a_nearly_open_box_is_refused() {
+    for j in [0.1, 0.001] {
+        let mut v = beam_deck();
+        v["deck"]["beam"]["torsion_constant"] = json!(j);
+        let list = refused(&v);
+        assert!(list.iter().any(|e| e.field == "deck.beam.torsion_constant" && e.rule.contains("must be at least") && e.rule.contains("warping")), "{list:?}");
+    }
+    // J = 4 m4 (the closed-form test's) is accepted.
+    analysis::parse(&beam_deck()).unwrap_or_else(|e| panic!("{e}"));
+}

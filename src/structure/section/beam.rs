@@ -96,6 +96,11 @@ impl Choice for SoftWall {
 const SOLVE_TOLERANCE: f64 = 1e-12;
 /// Largest depth tried for the deck's own box, in widths: beyond it the inertias are refused.
 const MAX_DEPTH_RATIO: f64 = 20.0;
+/// Largest warping share `(pi / L)^2 E Gamma / (G J)` accepted: the first torsion mode of a
+/// span `L` held against twist at both ends has `f = f_SV sqrt(1 + (pi/L)^2 E Gamma / (G J))`
+/// (Vlasov; Kollbrunner & Basler, Ch. 5), and 0.0404 keeps it within 2 % of Saint-Venant's
+/// `f_SV` (the accuracy issue 22 asks of a beam deck: `sqrt(1.0404) = 1.02`).
+const WARPING_SHARE: f64 = 0.0404;
 
 /// The walls of a built box [m]: width B, depth d, top and bottom flanges and the webs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -144,6 +149,50 @@ impl Walls {
     }
 }
 
+impl Walls {
+    /// The built box's warping constant `Gamma` [m^6] and its shear centre's height `z_s` [m]
+    /// with the soft walls' ratio `g`: Vlasov's closed-cell warping function, with each wall's
+    /// own shear modulus (Bredt's shear flow `q = 2 A G theta' / sum(s / (g_i t_i))`, so that
+    /// `d omega / ds = r - 2 A / (g_i t_i sum(s / (g_j t_j)))`, `r` the arm about the box's
+    /// centre), linear along each wall as the strips carry it, made orthogonal to `1`, `x`, `z`
+    /// over the walls' area (Vlasov, *Thin-walled elastic beams*, Ch. VIII; Kollbrunner & Basler,
+    /// *Torsion in Structures*, Ch. 5): `Gamma = int omega_n^2 t ds`; the part of `omega` along
+    /// `x` is the shear centre's offset from the centre, `z_s = -d/2 + int omega x dA / I_l'`.
+    fn warping(&self, soft: SoftWall, g: f64) -> (f64, f64) {
+        let Walls { width: b, depth: d, top: tt, bottom: tb, web: tw } = *self;
+        let gt = if soft == SoftWall::Flanges { g } else { 1.0 };
+        let corners = [[0.0, 0.0], [b, 0.0], [b, -d], [0.0, -d]];
+        // Walls 0-1, 1-2, 2-3, 3-0: (length, thickness, shear ratio, arm about the centre).
+        let walls = [(b, tt, gt, d / 2.0), (d, tw, 1.0, b / 2.0), (b, tb, g, d / 2.0), (d, tw, 1.0, b / 2.0)];
+        let flexibility: f64 = walls.iter().map(|(s, t, g, _)| s / (g * t)).sum();
+        let mut omega = [0.0; 4];
+        for k in 0..3 {
+            let (s, t, gi, r) = walls[k];
+            omega[k + 1] = omega[k] + (r - 2.0 * b * d / (gi * t * flexibility)) * s;
+        }
+        // int f h t ds over the walls, f and h linear along each wall (endpoint values).
+        let integral = |f: &dyn Fn(usize) -> f64, h: &dyn Fn(usize) -> f64| -> f64 {
+            (0..4)
+                .map(|k| {
+                    let (s, t, _, _) = walls[k];
+                    let (i, j) = (k, (k + 1) % 4);
+                    s * t * (2.0 * f(i) * h(i) + f(i) * h(j) + f(j) * h(i) + 2.0 * f(j) * h(j)) / 6.0
+                })
+                .sum()
+        };
+        let one = |_: usize| 1.0;
+        let area = integral(&one, &one);
+        let (xc, zc) = (integral(&|i| corners[i][0], &one) / area, integral(&|i| corners[i][1], &one) / area);
+        let x = |i: usize| corners[i][0] - xc;
+        let z = |i: usize| corners[i][1] - zc;
+        let w = |i: usize| omega[i];
+        let mean = integral(&w, &one) / area;
+        let (cx, cz) = (integral(&w, &x) / integral(&x, &x), integral(&w, &z) / integral(&z, &z));
+        let normal = |i: usize| omega[i] - mean - cx * x(i) - cz * z(i);
+        (integral(&normal, &normal), -d / 2.0 + cx)
+    }
+}
+
 /// One built section beside the beam properties asked for (`section_view`, the page's drawing).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BuiltBeam {
@@ -165,6 +214,11 @@ pub struct BuiltBeam {
     pub inertia_lateral: f64,
     /// Built J [m^4]
     pub torsion_constant: f64,
+    /// The built box's warping constant Gamma [m^6] (Vlasov's, with the soft wall's G)
+    pub warping_constant: f64,
+    /// Height of the built box's shear centre above the mass centre e [m] (zero when the
+    /// flanges are alike; a soft bottom flange moves it up)
+    pub shear_centre_offset: f64,
     /// Vertical shear stiffness of the webs G A_z = 2 G d t_w [N]
     pub vertical_shear_stiffness: f64,
     /// Lateral shear stiffness of the flanges G A_x = G B (g_t t_t + g_b t_b) [N]
@@ -246,7 +300,7 @@ fn soft_ratio(walls: &Walls, soft: SoftWall, j: f64) -> Result<f64, (f64, f64)> 
 /// Build one box for `beam` at `path` (the deck's when `depth` is `None`, a segment's at the
 /// deck's depth otherwise): its walls, materials, line masses and report, or the properties
 /// that no box of this kind reaches.
-fn build_one(path: &str, beam: &BeamDeck, width: f64, depth: Option<f64>, materials: &BTreeMap<String, Material>) -> Result<Built, Vec<FieldError>> {
+fn build_one(path: &str, beam: &BeamDeck, width: f64, span: f64, depth: Option<f64>, materials: &BTreeMap<String, Material>) -> Result<Built, Vec<FieldError>> {
     let mut errors = Vec::new();
     for (name, v) in [
         ("mass", beam.mass),
@@ -322,6 +376,22 @@ fn build_one(path: &str, beam: &BeamDeck, width: f64, depth: Option<f64>, materi
             )])
         }
     };
+    // A soft wall near G_s = 0 opens the box: its torsion is then carried by warping, not by
+    // the G J asked for.
+    let (gamma, shear_centre) = walls.warping(soft, ratio);
+    let share = (std::f64::consts::PI / span).powi(2) * e * gamma / (g * beam.torsion_constant);
+    if !(share <= WARPING_SHARE) {
+        return Err(vec![FieldError::new(
+            format!("{path}.torsion_constant"),
+            num(beam.torsion_constant),
+            format!(
+                "must be at least {:.4e} m4 on this span ({} m): the soft wall's G_s is then {:.3e} of G, the box is nearly open and its warping constant {gamma:.4e} m6 carries (pi/L)^2 E Gamma / (G J) = {share:.3e} of the torsion (more than {WARPING_SHARE}, 2 % on the first torsion frequency): no single-cell box of these inertias gives Saint-Venant torsion at this J",
+                (std::f64::consts::PI / span).powi(2) * e * gamma / (g * WARPING_SHARE),
+                num(span),
+                ratio
+            ),
+        )]);
+    }
     let (area, polar) = walls.area_and_polar();
     let (m, im) = (beam.mass, beam.mass_moment);
     let least = m * polar / area;
@@ -357,7 +427,8 @@ fn build_one(path: &str, beam: &BeamDeck, width: f64, depth: Option<f64>, materi
             ratio * g,
             ratio
         ),
-        "warping constant not requested: it is the built box's".to_string(),
+        format!("warping constant not requested: the built box's Gamma = {gamma:.4e} m6, (pi/L)^2 E Gamma / (G J) = {share:.3e} on the span"),
+        format!("shear centre {:.4} m above the mass centre (not requested: a beam's properties carry no offset; it couples lateral bending and torsion)", shear_centre - walls.inertias().2),
         format!(
             "the section properties' torsion_constant is geometric (every wall at one G): {:.4e} m4 for this box; with the soft wall's G it is J",
             walls.torsion(soft, 1.0)
@@ -373,6 +444,8 @@ fn build_one(path: &str, beam: &BeamDeck, width: f64, depth: Option<f64>, materi
         inertia_vertical: built_iv,
         inertia_lateral: built_il,
         torsion_constant: walls.torsion(soft, ratio),
+        warping_constant: gamma,
+        shear_centre_offset: shear_centre - walls.inertias().2,
         vertical_shear_stiffness: 2.0 * g * walls.depth * walls.web,
         lateral_shear_stiffness: lateral,
         notes,
@@ -398,7 +471,7 @@ pub fn build_deck(deck: &Deck) -> Result<Deck, Vec<FieldError>> {
         return Err(vec![e]);
     }
     let mut errors = Vec::new();
-    let main = match build_one("deck.beam", beam, width, None, &deck.materials) {
+    let main = match build_one("deck.beam", beam, width, deck.span, None, &deck.materials) {
         Ok(b) => Some(b),
         Err(list) => {
             errors.extend(list);
@@ -430,12 +503,12 @@ pub fn build_deck(deck: &Deck) -> Result<Deck, Vec<FieldError>> {
         let Some(main) = &main else {
             // Without the deck's box there is no depth to build the segment at; its own
             // numbers are still checked.
-            if let Err(list) = build_one(&path, sb, width, Some(1.0), &materials) {
+            if let Err(list) = build_one(&path, sb, width, deck.span, Some(1.0), &materials) {
                 errors.extend(list.into_iter().filter(|e| !e.field.ends_with("inertia_vertical") && !e.field.ends_with("torsion_constant") && !e.field.ends_with("mass_moment")));
             }
             continue;
         };
-        match build_one(&path, sb, width, Some(main.report.walls.depth), &materials) {
+        match build_one(&path, sb, width, deck.span, Some(main.report.walls.depth), &materials) {
             Ok(b) => {
                 let seg = &mut out.segments[k];
                 seg.materials.extend(b.materials);
