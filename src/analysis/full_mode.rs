@@ -168,7 +168,9 @@ impl FullPencil<'_> {
         });
         match p.lu() {
             Ok(lu) => Ok(Box::new(lu)),
-            Err(ProfileLuFailure::ZeroPivot { row, .. }) => Err(flutter::Unfactored::ZeroPivot { row }),
+            // Growth past GROWTH_LIMIT is a pivot too small to factor without interchanges: as
+            // a zero pivot, no eigenvalue and no factor to iterate with.
+            Err(ProfileLuFailure::ZeroPivot { row, .. } | ProfileLuFailure::Growth { row, .. }) => Err(flutter::Unfactored::ZeroPivot { row }),
             Err(ProfileLuFailure::NonFinite { .. }) => Err(flutter::Unfactored::NonFinite),
         }
     }

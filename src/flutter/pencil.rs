@@ -21,8 +21,9 @@ pub enum Unfactored {
     /// The matrix held a NaN or an infinity: the evaluation is broken, not an eigenvalue.
     NonFinite,
     /// A factorisation without interchanges (a bridge's profile LU) met a pivot that is zero to
-    /// working precision in `row`: `P(lambda)` or only its leading block of that order is
-    /// singular, which it cannot tell apart, so this is no eigenvalue.
+    /// working precision in `row`, or one small enough that the elimination's growth passed
+    /// `linalg::profile::GROWTH_LIMIT`: `P(lambda)` or only its leading block of that order is
+    /// (near) singular, which it cannot tell apart, so this is no eigenvalue.
     ZeroPivot {
         /// The pivot row (0-based).
         row: usize,

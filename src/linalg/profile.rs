@@ -372,6 +372,14 @@ pub struct ComplexProfile {
 /// that scale, so such a pivot carries no digit.
 pub const PIVOT_FLOOR: f64 = 1e-14;
 
+/// Largest element growth `max |u_ij| / max |a_ij|` (Wilkinson's growth factor, sizes as the
+/// largest of `|re|`, `|im|`) that [`ComplexProfile::lu`] accepts: the factors' backward error is
+/// of order `n eps` times the growth (Wilkinson; Golub & Van Loan, Sec. 3.3), so at 1e8 it is
+/// still some 1e-8 of the matrix per unknown, below the iteration's residual test
+/// ([`crate::flutter::RESIDUAL_TOLERANCE`]); beyond it a small pivot (a leading block near
+/// singular at the shift) leaves factors that would need interchanges.
+pub const GROWTH_LIMIT: f64 = 1e8;
+
 /// Why a [`ComplexProfile`] has no LU factors without interchanges.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ProfileLuFailure {
@@ -387,6 +395,15 @@ pub enum ProfileLuFailure {
         /// The largest `|a_ij|`, `|a_ji|` of that row and column.
         scale: f64,
     },
+    /// Row `row`'s elimination grew an entry of `U` to `growth` times the matrix's largest
+    /// entry, beyond [`GROWTH_LIMIT`]: a small, not zero, pivot above it; the factors would need
+    /// interchanges.
+    Growth {
+        /// The row (0-based) at which the growth passed the limit.
+        row: usize,
+        /// `max |u_ij| / max |a_ij|` so far.
+        growth: f64,
+    },
     /// The pivot of `row` is not finite: the matrix held a NaN or an infinity.
     NonFinite {
         /// The pivot row (0-based).
@@ -399,6 +416,9 @@ impl std::fmt::Display for ProfileLuFailure {
         match self {
             ProfileLuFailure::ZeroPivot { row, size, scale } => {
                 write!(f, "pivot {size:e} of row {row} is zero to working precision (row scale {scale:e})")
+            }
+            ProfileLuFailure::Growth { row, growth } => {
+                write!(f, "element growth {growth:e} at row {row} (limit {GROWTH_LIMIT:e}): a small pivot above it, the factors need interchanges")
             }
             ProfileLuFailure::NonFinite { row } => write!(f, "non-finite pivot in row {row}"),
         }
@@ -515,10 +535,12 @@ impl ComplexProfile {
     pub fn lu(mut self) -> std::result::Result<ComplexProfileLu, ProfileLuFailure> {
         let n = self.order();
         let dot = complex_dot;
+        let size = |c: &Complex<f64>| c.re.abs().max(c.im.abs());
+        let largest = self.lower.iter().chain(&self.upper).fold(0.0f64, |m, c| m.max(size(c)));
+        let mut grown = 0.0f64;
         for i in 0..n {
             let (fi, si) = (self.first[i], self.start[i]);
             // The largest |re| or |im| (within a factor sqrt 2 of the modulus, without a hypot).
-            let size = |c: &Complex<f64>| c.re.abs().max(c.im.abs());
             let scale = self.lower[si..si + i - fi].iter().chain(&self.upper[si..si + i - fi + 1]).fold(0.0f64, |m, c| m.max(size(c)));
             for j in fi..i {
                 let (fj, sj) = (self.first[j], self.start[j]);
@@ -526,6 +548,7 @@ impl ComplexProfile {
                 // U[j][i] = A[j][i] - sum_k L[j][k] U[k][i], k in lo..j.
                 let u = dot(&self.lower[sj + lo - fj..sj + j - fj], &self.upper[si + lo - fi..si + j - fi]);
                 self.upper[si + j - fi] -= u;
+                grown = grown.max(size(&self.upper[si + j - fi]));
                 // L[i][j] = (A[i][j] - sum_k L[i][k] U[k][j]) / U[j][j].
                 let l = dot(&self.lower[si + lo - fi..si + j - fi], &self.upper[sj + lo - fj..sj + j - fj]);
                 self.lower[si + j - fi] = (self.lower[si + j - fi] - l) / self.upper[sj + j - fj];
@@ -539,6 +562,10 @@ impl ComplexProfile {
                 return Err(ProfileLuFailure::ZeroPivot { row: i, size: size(&pivot), scale });
             }
             self.upper[si + i - fi] = pivot;
+            grown = grown.max(size(&pivot));
+            if !(grown <= GROWTH_LIMIT * largest) {
+                return Err(ProfileLuFailure::Growth { row: i, growth: grown / largest });
+            }
         }
         Ok(ComplexProfileLu { factor: self })
     }
@@ -777,5 +804,24 @@ mod tests {
         b.add(1, 1, Complex::new(f64::NAN, 0.0)).unwrap();
         assert!(matches!(b.lu(), Err(ProfileLuFailure::NonFinite { row: 1 })));
         assert!(ComplexProfile::zeros(vec![0, 1]).add(1, 0, Complex::new(1.0, 0.0)).is_err());
+    }
+
+    /// A leading pivot 1e-10 (not zero to working precision, above PIVOT_FLOOR) that needs an
+    /// interchange: `[[1e-10, 1, 0], [1, 1, 1], [0, 1, 1]]` eliminated in order gives
+    /// `u_11 = 1 - 1e10`, a growth of 1e10 beyond GROWTH_LIMIT, reported as such (before the
+    /// check the factors were accepted); the same matrix with a leading 1 factors.
+    #[test]
+    fn complex_profile_growth_is_an_error() {
+        let build = |lead: f64| {
+            let mut a = ComplexProfile::zeros(vec![0, 0, 1]);
+            a.add(0, 0, Complex::new(lead, 0.0)).unwrap();
+            for (i, j) in [(0, 1), (1, 0), (1, 1), (1, 2), (2, 1), (2, 2)] {
+                a.add(i, j, Complex::new(1.0, 0.0)).unwrap();
+            }
+            a
+        };
+        let message = build(1e-10).lu().err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(message.contains("element growth"), "{message:?}");
+        assert!(build(2.0).lu().is_ok());
     }
 }
