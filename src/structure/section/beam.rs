@@ -32,6 +32,13 @@
 //!   shear at the full `G`, so the flanges act as one beam in vertical bending; with the bottom
 //!   flange soft the top flange still carries the lateral shear. What stays tied: the lateral
 //!   shear stiffness `G (B t_t + g B t_b)` follows from `J` ([`BuiltBeam::notes`]).
+//! - **Warping and the shear centre, reported.** As `g` falls the box opens and warping carries
+//!   its torsion: the first torsion frequency of a span `L` held against twist is
+//!   `f_SV sqrt(1 + (pi/L)^2 E Gamma / (G J))` (Vlasov), so a `J` whose built box's `Gamma`
+//!   ([`Walls::warping`]) makes that share exceed [`WARPING_SHARE`] (2 % on the frequency) is
+//!   refused, naming the least `J`. A soft bottom flange also moves the shear centre up, off the
+//!   mass centre (reported as [`BuiltBeam::shear_centre_offset`]), which couples lateral bending
+//!   and torsion: not refused (on the 600 m test deck, torsion 1 is +3.3 % at J = 1 m4 from it).
 //! - **The walls' Poisson ratio is 0** (`E` along, `G` given): a beam's `E I` and `G J` have no
 //!   Poisson stiffening, while plates held in their plane by continuous diaphragms would stiffen
 //!   by `1 / (1 - nu^2)`. The diaphragms default to `continuous` (the section keeps its shape,
