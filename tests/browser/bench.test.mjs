@@ -65,8 +65,11 @@ const NATIVE_RESULTS = {
 // issue 16's (+490 KB). Issue 23's buffeting then added 104 KB (its model block and validator
 // rules, spectra, the coherence kernel, the response, four plots and their serde): 1 471 095 B
 // (585 545 B gzip -9). 1.5 MB leaves that growth room and still catches a regression like issue
+// 16's. Merged with issue 22 (beam decks, the bridge's complex profile LU, adaptive steps) and
+// issue 24 (the import report, notes, per-segment properties, the unknowns count for the page) and
+// their review fixes: 1 567 796 B. 1.6 MB leaves 32 KB and still catches a regression like issue
 // 16's. The gzip size is recorded, not budgeted: it follows the raw size.
-const BUDGET_BYTES = 1.5e6;
+const BUDGET_BYTES = 1.6e6;
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);

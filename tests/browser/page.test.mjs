@@ -205,7 +205,7 @@ test('fields show their units, defaults and values from the wasm field table, re
     const input = page.locator(`[name="${f.path}"]`);
     if ((await input.count()) === 0) continue;
     const unit = await page.locator(`#f-${f.path.replace(/[^a-zA-Z0-9_]/g, '-')}-unit`).textContent();
-    const shown = f.unit === '-' ? '–' : f.unit.replace(/m3\b/g, 'm³').replace(/m2\b/g, 'm²').replace(/ /g, '·');
+    const shown = f.unit === '-' ? '–' : f.unit.replace(/m4\b/g, 'm⁴').replace(/m3\b/g, 'm³').replace(/m2\b/g, 'm²').replace(/ /g, '·');
     assert.equal(unit, shown, f.path);
     if (f.default && typeof f.default.value === 'number') assert.equal(await input.getAttribute('placeholder'), `default ${f.default.value}`, f.path);
   }

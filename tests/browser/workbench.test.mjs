@@ -333,24 +333,28 @@ test('bearings at every support: an interior joint of a cross-section deck has i
   assert.deepEqual(m.errors.map((e) => e.field), ['supports.interior[0].nodes']);
 });
 
-test('section properties per deck segment: Kap Shui Mun\'s side spans, as the command line gives the section written with their plates', async ({ page, url }) => {
-  await open(page, url, QUIET, { all: false });
-  await page.getByTestId('preset').selectOption('kap-shui-mun');
+test('section properties per deck segment: the box girder with thicker plates on its first 150 m, as the command line gives the section written with them', async ({ page, url }) => {
+  // Kap Shui Mun's segments are beam properties (issue 22): a deck of plates with a segment here.
+  const girder = nativeExample('box-girder');
+  girder.deck.segments = [{ name: 'side spans', from: 0, to: 150, plates: [{ plate: 0, thickness: 0.04, material: 'steel' }, { plate: 2, thickness: 0.03, material: 'steel' }] }];
+  girder.wind_speed = { from: 1, to: 2, step: 1 };
+  await open(page, url, hashOf(girder), { all: false });
   await page.waitForSelector('[data-testid=section-editor][data-properties=shown]');
   const box = page.getByTestId('section-segment-properties');
   assert.equal(await box.isVisible(), true);
   await box.locator('summary').click();
   const mass = async (row) => Number(await page.getByTestId(`section-segment-${row}`).locator('td').nth(1).getAttribute('data-value'));
-  // The side spans' section written as the whole deck's: its plates 0 and 2 with their own thickness and material.
-  const ksm = nativeExample('kap-shui-mun');
-  const side = structuredClone(ksm);
-  for (const c of ksm.deck.segments[0].plates) Object.assign(side.deck.cross_section.plates[c.plate], { thickness: c.thickness, material: c.material });
+  // The segment's section written as the whole deck's: its plates 0 and 2 with their own thickness and material.
+  const side = structuredClone(girder);
+  for (const c of girder.deck.segments[0].plates) Object.assign(side.deck.cross_section.plates[c.plate], { thickness: c.thickness, material: c.material });
   delete side.deck.segments;
+  const base = structuredClone(girder);
+  delete base.deck.segments;
   const modes = (m) => JSON.parse(spawnSync(nativeBinary(), ['modes', '-'], { input: JSON.stringify(m), encoding: 'utf8', maxBuffer: 1 << 26 }).stdout).section_properties;
-  assertClose(await mass(0), modes(side).mass, SAME_ENGINE, 'side spans mass');
-  assertClose(await mass('base'), modes(ksm).mass, SAME_ENGINE, 'base section mass');
-  assert.ok(Math.abs((await mass(0)) / (await mass('base')) - 1) > 0.05, 'the side spans differ from the main span');
-  assert.match(await page.getByTestId('section-segment-0').locator('th').textContent(), /^side spans \(y = 0 to 160 m\)$/);
+  assertClose(await mass(0), modes(side).mass, SAME_ENGINE, 'segment mass');
+  assertClose(await mass('base'), modes(base).mass, SAME_ENGINE, 'base section mass');
+  assert.ok(Math.abs((await mass(0)) / (await mass('base')) - 1) > 0.05, 'the segment differs from the base section');
+  assert.match(await page.getByTestId('section-segment-0').locator('th').textContent(), /^side spans \(y = 0 to 150 m\)$/);
 });
 
 test('print: the model summary and the results only, no tools, empty forms or import text areas', async ({ page, url }) => {

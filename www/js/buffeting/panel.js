@@ -43,7 +43,7 @@ export function setupBuffeting({ sf, mount, getBlock, apply }) {
   status.dataset.testid = 'buffeting-status';
   const form = el(
     'fieldset',
-    {},
+    { className: 'buffeting-wind' },
     el('legend', { text: 'Wind field' }),
     num('wind_speeds', 'wind speeds U', 'm/s'),
     el('label', { className: 'field' }, el('span', { text: 'spectrum ' }), spectrum),

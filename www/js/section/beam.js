@@ -61,12 +61,12 @@ export class BeamDeckEditor {
         box.title = unitHint(this.fields.quantity(path)) ?? '';
       }
       const error = el('div', { className: 'field-error', hidden: true });
-      const row = el('div', { className: 'field' }, el('label', { htmlFor: id, text: label }), el('div', { className: 'control' }, box, unit ? el('span', { className: 'unit', text: unit }) : ''), error);
+      const row = el('div', { className: 'field' }, el('label', { htmlFor: id, text: label }), el('div', { className: 'control' }, box, unit ? el('span', { className: 'unit', id: `f-${path.replace(/[^a-zA-Z0-9_]/g, '-')}-unit`, text: unit }) : ''), error);
       return { box, error, row, path };
     };
     this.material = input(`${BEAM}.material`, 'Material (in deck.materials)', { text: true });
     this.modulus = input('deck.materials.*.young_modulus', "Its Young's modulus E", { unit: this.fields.unit('deck.materials.*.young_modulus') });
-    this.poisson = input('deck.materials.*.poisson_ratio', "Its Poisson's ratio ν");
+    this.poisson = input('deck.materials.*.poisson_ratio', "Its Poisson's ratio ν", { unit: '–' });
     this.numbers = NUMBERS.map(([name, label]) => input(`${BEAM}.${name}`, label, { unit: this.fields.unit(`${BEAM}.${name}`) }));
     const soft = el('select', { id: 'beam-soft-wall', 'data-testid': 'beam-soft-wall' });
     for (const [v, t] of SOFT_WALLS) soft.add(new Option(t, v));
@@ -87,7 +87,8 @@ export class BeamDeckEditor {
       this.general,
       this.canvas,
       this.table,
-      this.notes,
+      // Folded: the built box's walls and what it could not match (the Deck part stays within two screens).
+      el('details', { className: 'beam-notes-box' }, el('summary', { text: 'The built box, and what it could not match' }), this.notes),
     );
     root.hidden = true;
     root.addEventListener('input', () => this.refresh());
