@@ -72,6 +72,22 @@ pub struct StaticCoefficients {
     pub moment_slope: f64,
 }
 
+impl StaticCoefficients {
+    /// Each coefficient with its field name (as in the model's JSON), for the checks that read
+    /// them all.
+    pub fn named(&self) -> [(&'static str, f64); 7] {
+        [
+            ("depth_ratio", self.depth_ratio),
+            ("drag", self.drag),
+            ("drag_slope", self.drag_slope),
+            ("lift", self.lift),
+            ("lift_slope", self.lift_slope),
+            ("moment", self.moment),
+            ("moment_slope", self.moment_slope),
+        ]
+    }
+}
+
 // Defaults of absent coefficients, from the one table of them (crate::fields::FIELDS).
 fn default_drag_slope() -> f64 {
     crate::fields::default_of("derivatives.quasi_steady.drag_slope")

@@ -252,15 +252,7 @@ impl Buffeting {
             }
         }
         let c = &self.static_coefficients;
-        for (name, v) in [
-            ("depth_ratio", c.depth_ratio),
-            ("drag", c.drag),
-            ("drag_slope", c.drag_slope),
-            ("lift", c.lift),
-            ("lift_slope", c.lift_slope),
-            ("moment", c.moment),
-            ("moment_slope", c.moment_slope),
-        ] {
+        for (name, v) in c.named() {
             e.extend(fields::check(&format!("{P}.static_coefficients.{name}"), v));
         }
         match (self.admittance.kind, self.admittance.decay) {

@@ -1390,15 +1390,7 @@ impl Findings {
 
     fn quasi_steady(&mut self, c: &crate::aero::StaticCoefficients) {
         let p = crate::aero::QUASI_STEADY_PATH;
-        for (name, v) in [
-            ("depth_ratio", c.depth_ratio),
-            ("drag", c.drag),
-            ("drag_slope", c.drag_slope),
-            ("lift", c.lift),
-            ("lift_slope", c.lift_slope),
-            ("moment", c.moment),
-            ("moment_slope", c.moment_slope),
-        ] {
+        for (name, v) in c.named() {
             self.rule(&format!("{p}.{name}"), v);
         }
     }
