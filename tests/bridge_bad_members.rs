@@ -148,3 +148,53 @@ fn stay_layout_of_a_hundred_million_stays_is_refused_before_it_is_generated() {
     };
     assert!(has(&list, "cables", "at most 10000 stays"), "{list:?}");
 }
+
+#[test]
+fn leg_segments_out_of_place_are_named() {
+    // The tower runs from -30 to 62 m with 8 sections (11.5 m): a segment's top must lie above
+    // the base, above the segment below and below the top, each by more than 1e-3 of that.
+    let cases: [(Value, &str, &str); 5] = [
+        (json!([{"to": -30.0, "inertia_across": 40.0}]), "towers[0].segments[0].to", "above the base"),
+        (json!([{"to": 62.0, "inertia_across": 40.0}]), "towers[0].segments[0].to", "below the tower's top"),
+        (json!([{"to": 10.0}, {"to": 5.0}]), "towers[0].segments[1].to", "above the segment below"),
+        (json!([{"to": 10.0, "area": -1.0}]), "towers[0].segments[0].area", "greater than 0"),
+        (json!([{"to": 10.0, "inertia_across": 1e300}]), "towers[0].segments[0].inertia_across", "for a leg 92 m high"),
+    ];
+    for (segments, field, words) in cases {
+        let mut v = bridge();
+        v["towers"][0]["segments"] = segments.clone();
+        let list = errors(&v);
+        assert!(has(&list, field, words), "{segments}: {list:?}");
+    }
+    // Not a list, a misspelt field, a missing top: named by path before the typed check.
+    for (segments, field) in [(json!({"to": 1.0}), "towers[0].segments"), (json!([{"to": 1.0, "inertia": 3.0}]), "towers[0].segments[0].inertia"), (json!([{"area": 3.0}]), "towers[0].segments[0].to")] {
+        let mut v = bridge();
+        v["towers"][0]["segments"] = segments.clone();
+        match analysis::parse(&v) {
+            Err(stripflutter::Error::Invalid(list)) => assert!(list.iter().any(|e| e.field == field), "{segments}: {list:?}"),
+            other => panic!("{segments} accepted: {other:?}"),
+        }
+    }
+}
+
+/// A segment with the leg's own section only moves the legs' knots (its top a double knot, the
+/// sections shared out again): the frequencies are the same to the discretisation error of 8
+/// sections on the legs (measured: 3.9e-4).
+const SAME_SECTION_SPLIT: f64 = 1e-3;
+
+#[test]
+fn a_leg_segment_of_the_legs_own_section_changes_nothing_but_the_knots() {
+    let plain = analysis::parse(&bridge()).unwrap().0;
+    let mut v = bridge();
+    v["towers"][0]["segments"] = json!([{"to": 10.0, "area": 8.0, "inertia_along": 12.0, "inertia_across": 20.0}]);
+    let split = analysis::parse(&v).unwrap().0;
+    let (a, b) = (analysis::modes(&plain).unwrap().modes, analysis::modes(&split).unwrap().modes);
+    let worst = a.iter().zip(&b).map(|(x, y)| (y.frequency_hz / x.frequency_hz - 1.0).abs()).fold(0.0, f64::max);
+    println!("largest change {worst:.2e}");
+    assert!(worst < SAME_SECTION_SPLIT, "largest change {worst}");
+    // A real change of section moves them: the legs twice as stiff across below 10 m.
+    v["towers"][0]["segments"][0]["inertia_across"] = json!(40.0);
+    let stiffer = analysis::modes(&analysis::parse(&v).unwrap().0).unwrap().modes;
+    let moved = a.iter().zip(&stiffer).map(|(x, y)| (y.frequency_hz / x.frequency_hz - 1.0).abs()).fold(0.0, f64::max);
+    assert!(moved > 100.0 * SAME_SECTION_SPLIT, "largest change {moved}");
+}

@@ -54,6 +54,7 @@ fn stiff_tower(at: f64) -> Tower {
         sections: 6,
         connection: vec![],
         cross_beams: vec![],
+        segments: vec![],
     }
 }
 
@@ -123,6 +124,7 @@ fn small_bridge(tower_at: f64, count: (usize, usize), stay_area: f64, mirrored: 
         sections: 8,
         connection: vec![Translation::U, Translation::V, Translation::W],
         cross_beams: vec![stripflutter::structure::bridge::CrossBeam { height: 56.0, area: 4.0, inertia: 3.0 }],
+        segments: vec![],
     };
     let mut cables = Vec::new();
     for leg in 0..2 {
@@ -261,6 +263,7 @@ fn portal_tower_sways_across_as_clamped_guided_legs() {
         sections: 8,
         connection: vec![],
         cross_beams: vec![stripflutter::structure::bridge::CrossBeam { height: 80.0, area: 1.0e-3, inertia: 1.0e3 }],
+        segments: vec![],
     };
     let model = build_deck(&deck, 2, 10, std::slice::from_ref(&tower), NamedSupport::SimplySupported);
     let bridge = BridgeModel::build(&model, &[tower], &[], &materials).unwrap();

@@ -674,7 +674,7 @@ impl Walker {
         use crate::model::{LayoutKind, Side, Translation};
         use Kind::*;
         for (name, extra) in [
-            ("towers", vec![("name", Text, false), ("legs", CountList, true), ("material", Text, true), ("connection", Any, false), ("cross_beams", Any, false)]),
+            ("towers", vec![("name", Text, false), ("legs", CountList, true), ("material", Text, true), ("connection", Any, false), ("cross_beams", Any, false), ("segments", Any, false)]),
             ("cables", vec![("material", Text, true)]),
             (
                 "stay_layouts",
@@ -710,6 +710,15 @@ impl Walker {
                                 }
                             }
                             Some(other) => self.err(&format!("{path}.cross_beams"), describe(other), "must be a list of cross-beams"),
+                            None => {}
+                        }
+                        match obj.get("segments") {
+                            Some(Value::Array(a)) => {
+                                for (k, b) in a.iter().enumerate() {
+                                    self.object(&format!("{path}.segments[{k}]"), b, &numeric("towers.segments"));
+                                }
+                            }
+                            Some(other) => self.err(&format!("{path}.segments"), describe(other), "must be a list of leg segments"),
                             None => {}
                         }
                     }

@@ -11,7 +11,11 @@
 //! ```
 //!
 //! `I_along` is the second moment for sway along the bridge (bending in the plane of the span,
-//! displacement v), `I_across` for sway across it (displacement u). The base is fixed:
+//! displacement v), `I_across` for sway across it (displacement u). `A`, `I_along` and
+//! `I_across` are constant on each of the column's segments ([`ColumnSegment`]: an H-tower's
+//! lower legs below the deck, its upper legs above); the caller puts a double knot at each change,
+//! because the bending moment is continuous there and the curvature `M / E I` jumps, which a
+//! single knot's C2 splines cannot follow. The base is fixed:
 //! `u = u' = v = v' = w = 0` at `z = base`, eliminated exactly as the deck's end conditions
 //! ([`crate::structure::supports::eliminate`]). The splines and Gauss points are those of the
 //! deck ([`crate::structure::splines`]); 4 points per section integrate these products exactly.
@@ -37,8 +41,12 @@ pub const LOCAL: usize = 4 * FAMILIES;
 /// A vertical member, fixed at its base (SI units).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Column {
-    /// Knots z_0 = base < z_1 < ... < z_r = top [m], in the deck's axes (z up)
+    /// Knots z_0 = base <= z_1 <= ... <= z_r = top [m], in the deck's axes (z up); a segment's
+    /// top is a double knot.
     pub knots: Vec<f64>,
+    /// Segments from the base up, each with its own section; above the last (or with none) the
+    /// section below (`area`, `inertia_along`, `inertia_across`).
+    pub segments: Vec<ColumnSegment>,
     /// Cross-section area A [m^2]
     pub area: f64,
     /// Second moment for sway along the bridge (displacement v) I_along [m^4]
@@ -49,6 +57,31 @@ pub struct Column {
     pub young_modulus: f64,
     /// Mass density rho [kg/m^3]
     pub density: f64,
+}
+
+/// A part of a column from the previous segment's top (the base for the first) up to `to`, with
+/// its own section.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColumnSegment {
+    /// Top of the segment z [m]
+    pub to: f64,
+    /// Cross-section area A [m^2]
+    pub area: f64,
+    /// Second moment for sway along the bridge I_along [m^4]
+    pub inertia_along: f64,
+    /// Second moment for sway across the bridge I_across [m^4]
+    pub inertia_across: f64,
+}
+
+impl Column {
+    /// The section `(A [m^2], I_along [m^4], I_across [m^4])` at height `z` [m]: that of the
+    /// first segment whose top is above `z`, else the column's own.
+    pub fn section_at(&self, z: f64) -> (f64, f64, f64) {
+        self.segments
+            .iter()
+            .find(|s| z < s.to)
+            .map_or((self.area, self.inertia_along, self.inertia_across), |s| (s.area, s.inertia_along, s.inertia_across))
+    }
 }
 
 /// A column's splines, its base clamp and its section matrices.
@@ -127,13 +160,17 @@ impl ColumnModel {
     /// `a * FAMILIES + family` (splines `section + a`, `a = 0..4`).
     pub fn section_matrices(&self, section: usize) -> (DMatrix<f64>, DMatrix<f64>) {
         let c = &self.column;
-        let (axial, across, along) =
-            (c.young_modulus * c.area, c.young_modulus * c.inertia_across, c.young_modulus * c.inertia_along);
-        let line_mass = c.density * c.area;
+        let knots = self.basis.knots();
+        let (area, inertia_along, inertia_across) = c.section_at(0.5 * (knots[section] + knots[section + 1]));
+        let (axial, across, along) = (c.young_modulus * area, c.young_modulus * inertia_across, c.young_modulus * inertia_along);
+        let line_mass = c.density * area;
         let mut k = DMatrix::zeros(LOCAL, LOCAL);
         let mut m = DMatrix::zeros(LOCAL, LOCAL);
+        if knots[section] == knots[section + 1] {
+            // A double knot's section of zero length holds no Gauss points.
+            return (k, m);
+        }
         let rule = crate::structure::quadrature::GaussRule::new(GAUSS_POINTS);
-        let knots = self.basis.knots();
         for (z, weight) in rule.on(knots[section], knots[section + 1]) {
             let [phi, dphi, ddphi] = self.basis.evaluate_in(section, z).derivatives;
             for a in 0..4 {
@@ -188,6 +225,7 @@ mod tests {
     fn tower(sections: usize) -> ColumnModel {
         let knots = (0..=sections).map(|k| -20.0 + 150.0 * k as f64 / sections as f64).collect();
         ColumnModel::new(&Column {
+            segments: vec![],
             knots,
             area: 20.0,
             inertia_along: 100.0,

@@ -264,6 +264,7 @@ mod tests {
             sections: 8,
             connection: vec![Translation::U, Translation::W],
             cross_beams: vec![],
+            segments: vec![],
         }
     }
 

@@ -44,8 +44,8 @@ use crate::linalg::profile::{combine, ProfileBuilder, SymmetricProfile};
 use crate::structure::assembly::DeckModel;
 use crate::structure::cable::Stay;
 use crate::structure::deck::Deck;
-use crate::structure::column::{self, Column, ColumnModel};
-use crate::structure::splines::knots_through;
+use crate::structure::column::{self, Column, ColumnModel, ColumnSegment};
+use crate::structure::splines::{knots_through, BREAK_SNAP};
 use crate::structure::strip;
 use crate::Result;
 
@@ -116,6 +116,63 @@ pub struct Tower {
     /// Cross-beams between consecutive legs.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub cross_beams: Vec<CrossBeam>,
+    /// Parts of each leg from the base up with their own section (an H-tower's lower legs);
+    /// above the last, the leg's own `area`, `inertia_along`, `inertia_across`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub segments: Vec<LegSegment>,
+}
+
+/// A part of every leg of a tower from the previous segment's top (the base for the first) up to
+/// `to`, with its own section; a field left out is the leg's own.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LegSegment {
+    /// Top of the segment z [m]
+    pub to: f64,
+    /// Area of one leg A [m^2]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area: Option<f64>,
+    /// Second moment of one leg for sway along the bridge I_along [m^4]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_along: Option<f64>,
+    /// Second moment of one leg for sway across the bridge I_across [m^4]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_across: Option<f64>,
+}
+
+impl Tower {
+    /// The legs' segments with every section resolved (a field left out is the leg's own).
+    pub fn column_segments(&self) -> Vec<ColumnSegment> {
+        self.segments
+            .iter()
+            .map(|s| ColumnSegment {
+                to: s.to,
+                area: s.area.unwrap_or(self.area),
+                inertia_along: s.inertia_along.unwrap_or(self.inertia_along),
+                inertia_across: s.inertia_across.unwrap_or(self.inertia_across),
+            })
+            .collect()
+    }
+
+    /// The knots of a leg meeting the deck at height `z` [m]: `sections` spread from base to top
+    /// through `z` and the segments' tops, each segment's top doubled (the curvature jumps where
+    /// the section changes, [`crate::structure::column`]). A top within [`BREAK_SNAP`] of a mean
+    /// section from `z` is taken at `z` (two knots that close make the basis singular to
+    /// round-off); the validator keeps the tops that far from the ends and from each other.
+    pub fn leg_knots(&self, z: f64) -> Vec<f64> {
+        let snap = BREAK_SNAP * (self.top - self.base) / self.sections.max(1) as f64;
+        let tops: Vec<f64> = self.segments.iter().map(|s| if (s.to - z).abs() < snap { z } else { s.to }).collect();
+        let mut breaks = tops.clone();
+        breaks.push(z);
+        let mut knots = knots_through(self.base, self.top, self.sections, &breaks);
+        for top in tops {
+            // The knot at `top` (knots_through's own value of it, equal to round-off).
+            let nearest = (0..knots.len()).min_by(|&a, &b| (knots[a] - top).abs().total_cmp(&(knots[b] - top).abs()));
+            if let Some(k) = nearest {
+                knots.insert(k, knots[k]);
+            }
+        }
+        knots
+    }
 }
 
 /// A horizontal cross-beam joining consecutive legs of a tower, of the tower's material.
@@ -324,9 +381,9 @@ impl BridgeModel {
             let e = elastic(&tower.material);
             for &node in &tower.legs {
                 let [x, z] = geometry.nodes[node];
-                let knots = knots_through(tower.base, tower.top, tower.sections, &[z]);
                 let column = ColumnModel::new(&Column {
-                    knots,
+                    knots: tower.leg_knots(z),
+                    segments: tower.column_segments(),
                     area: tower.area,
                     inertia_along: tower.inertia_along,
                     inertia_across: tower.inertia_across,

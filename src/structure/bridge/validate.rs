@@ -53,42 +53,76 @@ pub fn check(
             ));
         }
     };
+    // The section of a leg or of one of its segments (`template` the field table's name, `q` the
+    // path of a field): each value's range, a column's slenderness over `height`, and its E A,
+    // E I and rho A against the deck's with material `m`.
+    let leg_section = |e: &mut Vec<FieldError>, template: &str, q: &dyn Fn(&str) -> String, values: [(&str, Option<f64>); 3], height: Option<f64>, m: Option<Elastic>| {
+        for (f, v) in values {
+            let Some(v) = v else { continue };
+            number(e, &format!("{template}.{f}"), q(f), v);
+            // A leg is a column: its section smaller than its height squared (a square leg as
+            // wide as it is tall has A = H^2, I = H^4 / 12); beyond that, and long before
+            // E A overflows, it is no column strip.
+            if let Some(h) = height {
+                let bound = if f == "area" { h * h } else { h.powi(4) };
+                if v.is_finite() && v > bound {
+                    e.push(FieldError::new(q(f), num(v), format!("must be at most {} for a leg {} m high: a column is slender", num(bound), num(h))));
+                }
+            }
+            if let Some(m) = m {
+                if f == "area" {
+                    scale(e, q(f), v, m.young_modulus * v, ea, "E A", "N");
+                    scale(e, q(f), v, m.density * v, ra, "rho A", "kg/m");
+                } else {
+                    let what = if f == "inertia_along" { "E I_along (against the deck's E A L^2)" } else { "E I_across (against the deck's E A L^2)" };
+                    scale(e, q(f), v, m.young_modulus * v, ea * length * length, what, "N m2");
+                }
+            }
+        }
+    };
     let mut leg_unknowns = 0usize;
     for (i, t) in towers.iter().enumerate() {
         let p = |f: &str| format!("towers[{i}].{f}");
-        for (f, v) in [("at", t.at), ("base", t.base), ("top", t.top), ("area", t.area), ("inertia_along", t.inertia_along), ("inertia_across", t.inertia_across), ("sections", t.sections as f64)] {
+        for (f, v) in [("at", t.at), ("base", t.base), ("top", t.top), ("sections", t.sections as f64)] {
             number(&mut e, &format!("towers.{f}"), p(f), v);
         }
         if t.at.is_finite() && !(0.0..=length).contains(&t.at) {
             e.push(FieldError::new(p("at"), num(t.at), on_deck.clone()));
         }
+        let height = (t.base.is_finite() && t.top.is_finite() && t.top > t.base).then_some(t.top - t.base);
         if t.base.is_finite() && t.top.is_finite() && t.top <= t.base {
             e.push(FieldError::new(p("top"), num(t.top), format!("must be above the base ({} m)", num(t.base))));
-        } else if t.base.is_finite() && t.top.is_finite() {
-            // A leg is a column: its section smaller than its height squared (a square leg as
-            // wide as it is tall has A = H^2, I = H^4 / 12); beyond that, and long before
-            // E A overflows, it is no column strip.
-            let height = t.top - t.base;
-            for (f, v, bound) in [("area", t.area, height * height), ("inertia_along", t.inertia_along, height.powi(4)), ("inertia_across", t.inertia_across, height.powi(4))] {
-                if v.is_finite() && v > bound {
-                    e.push(FieldError::new(p(f), num(v), format!("must be at most {} for a leg {} m high: a column is slender", num(bound), num(height))));
-                }
+        }
+        let m = material(&t.material);
+        if m.is_none() {
+            e.push(FieldError::new(p("material"), format!("\"{}\"", t.material), "no such material in deck.materials"));
+        }
+        let values = |area, along, across| [("area", area), ("inertia_along", along), ("inertia_across", across)];
+        leg_section(&mut e, "towers", &p, values(Some(t.area), Some(t.inertia_along), Some(t.inertia_across)), height, m);
+        if let Some(m) = m {
+            let bending = ea * length * length;
+            for (k, b) in t.cross_beams.iter().enumerate() {
+                let q = |f: &str| format!("towers[{i}].cross_beams[{k}].{f}");
+                scale(&mut e, q("area"), b.area, m.young_modulus * b.area, ea, "E A", "N");
+                scale(&mut e, q("area"), b.area, m.density * b.area, ra, "rho A", "kg/m");
+                scale(&mut e, q("inertia"), b.inertia, m.young_modulus * b.inertia, bending, "E I (against the deck's E A L^2)", "N m2");
             }
         }
-        match material(&t.material) {
-            None => e.push(FieldError::new(p("material"), format!("\"{}\"", t.material), "no such material in deck.materials")),
-            Some(m) => {
-                let bending = ea * length * length;
-                scale(&mut e, p("area"), t.area, m.young_modulus * t.area, ea, "E A", "N");
-                scale(&mut e, p("area"), t.area, m.density * t.area, ra, "rho A", "kg/m");
-                scale(&mut e, p("inertia_along"), t.inertia_along, m.young_modulus * t.inertia_along, bending, "E I_along (against the deck's E A L^2)", "N m2");
-                scale(&mut e, p("inertia_across"), t.inertia_across, m.young_modulus * t.inertia_across, bending, "E I_across (against the deck's E A L^2)", "N m2");
-                for (k, b) in t.cross_beams.iter().enumerate() {
-                    let q = |f: &str| format!("towers[{i}].cross_beams[{k}].{f}");
-                    scale(&mut e, q("area"), b.area, m.young_modulus * b.area, ea, "E A", "N");
-                    scale(&mut e, q("area"), b.area, m.density * b.area, ra, "rho A", "kg/m");
-                    scale(&mut e, q("inertia"), b.inertia, m.young_modulus * b.inertia, bending, "E I (against the deck's E A L^2)", "N m2");
+        // Segments: tops rising from the base to below the top, each far enough from the last
+        // boundary that its section is not round-off ([`crate::structure::splines::BREAK_SNAP`]).
+        let snap = crate::structure::splines::BREAK_SNAP * height.unwrap_or(0.0) / t.sections.max(1) as f64;
+        let mut below = (t.base, "the base");
+        for (k, s) in t.segments.iter().enumerate() {
+            let q = |f: &str| format!("towers[{i}].segments[{k}].{f}");
+            number(&mut e, "towers.segments.to", q("to"), s.to);
+            leg_section(&mut e, "towers.segments", &q, values(s.area, s.inertia_along, s.inertia_across), height, m);
+            if height.is_some() && s.to.is_finite() {
+                if s.to <= below.0 + snap {
+                    e.push(FieldError::new(q("to"), num(s.to), format!("must be above {} ({} m) by more than {} m", below.1, num(below.0), num(snap))));
+                } else if s.to >= t.top - snap {
+                    e.push(FieldError::new(q("to"), num(s.to), format!("must be below the tower's top ({} m) by more than {} m: above the last segment the leg has its own section", num(t.top), num(snap))));
                 }
+                below = (s.to, "the segment below");
             }
         }
         if t.legs.is_empty() {
@@ -158,10 +192,12 @@ pub fn check(
                 e.push(FieldError::new(format!("towers[{i}].cross_beams[{k}]"), "{...}", "a cross-beam joins legs: the tower needs at least two"));
             }
         }
-        leg_unknowns = leg_unknowns.saturating_add(t.legs.len().saturating_mul(t.sections.saturating_add(4).saturating_mul(3)));
+        // A break adds at most one section and a doubled segment top one spline.
+        let splines = t.sections.saturating_add(4).saturating_add(t.segments.len().saturating_mul(2));
+        leg_unknowns = leg_unknowns.saturating_add(t.legs.len().saturating_mul(splines.saturating_mul(3)));
     }
     if leg_unknowns > MAX_UNKNOWNS {
-        e.push(FieldError::new("towers", format!("{leg_unknowns} leg unknowns"), format!("the legs (3 (sections + 4) each) may hold at most {MAX_UNKNOWNS} unknowns")));
+        e.push(FieldError::new("towers", format!("{leg_unknowns} leg unknowns"), format!("the legs (3 (sections + 4 + 2 segments) each) may hold at most {MAX_UNKNOWNS} unknowns")));
     }
     for (i, c) in cables.iter().enumerate() {
         let p = |f: &str| format!("cables[{i}].{f}");

@@ -67,10 +67,32 @@ const ENTRY = {
     ['stress', 'Dead-load stress σ', 'number'],
   ],
 };
-const BEAM = [
-  ['height', 'Height z'],
-  ['area', 'Area A'],
-  ['inertia', 'I'],
+// A tower's sub-lists, each shown under the tower's fields: its key, the field table's group,
+// the title, what one is called, and its fields [key, label].
+const SUBLISTS = [
+  {
+    key: 'segments',
+    group: 'towers.segments',
+    title: 'Leg segments from the base up (each to its top z; a field left empty is the leg’s own)',
+    one: 'segment',
+    fields: [
+      ['to', 'Top z'],
+      ['area', 'Leg area A'],
+      ['inertia_along', 'I along the bridge'],
+      ['inertia_across', 'I across the bridge'],
+    ],
+  },
+  {
+    key: 'cross_beams',
+    group: 'towers.cross_beams',
+    title: 'Cross-beams between consecutive legs',
+    one: 'cross-beam',
+    fields: [
+      ['height', 'Height z'],
+      ['area', 'Area A'],
+      ['inertia', 'I'],
+    ],
+  },
 ];
 
 /** ctx: {sf, container, form, fields, state, makeEngine()}; returns the hooks main.js calls. */
@@ -275,36 +297,36 @@ export function setupBridge(ctx) {
     box.append(el('legend', { text: legendText }), errorLine(path));
     const done = () => commit(group, items);
     for (const [key, label, kind] of ENTRY[group]) box.append(input(group, obj, key, `${path}.${key}`, label, kind, done));
-    if (group === 'towers') box.append(beams(obj, path, items));
+    if (group === 'towers') for (const sub of SUBLISTS) box.append(sublist(obj, path, items, sub));
     box.append(el('div', { className: 'row actions' }, remove));
     return box;
   }
 
-  function beams(tower, path, items) {
-    const wrap = el('div', { className: 'bridge-beams' }, el('p', { className: 'small', text: 'Cross-beams between consecutive legs' }));
-    const beamsOf = () => (Array.isArray(tower.cross_beams) ? tower.cross_beams : []);
-    beamsOf().forEach((b, k) => {
-      const p = `${path}.cross_beams[${k}]`;
+  /** A tower's sub-list `sub` (one of SUBLISTS): a row per entry with a remove button, and an add button. */
+  function sublist(tower, path, items, sub) {
+    const wrap = el('div', { className: `bridge-beams bridge-${sub.key}` }, el('p', { className: 'small', text: sub.title }));
+    const entries = () => (Array.isArray(tower[sub.key]) ? tower[sub.key] : []);
+    entries().forEach((b, k) => {
+      const p = `${path}.${sub.key}[${k}]`;
       const row = el('div', { className: 'bridge-beam' }, errorLine(p));
-      for (const [key, label] of BEAM) {
-        const field = input('towers.cross_beams', b, key, `${p}.${key}`, label, 'number', () => commit('towers', items));
-        row.append(field);
+      for (const [key, label] of sub.fields) {
+        row.append(input(sub.group, b, key, `${p}.${key}`, label, 'number', () => commit('towers', items)));
       }
-      const remove = el('button', { type: 'button', className: 'small', text: 'Remove beam' });
+      const remove = el('button', { type: 'button', className: 'small', text: `Remove ${sub.one}` });
       remove.addEventListener('click', () => {
-        const list = beamsOf();
+        const list = entries();
         list.splice(k, 1);
-        if (list.length) tower.cross_beams = list;
-        else delete tower.cross_beams;
+        if (list.length) tower[sub.key] = list;
+        else delete tower[sub.key];
         commit('towers', items);
         build();
       });
       row.append(remove);
       wrap.append(row);
     });
-    const add = el('button', { type: 'button', className: 'small', text: 'Add a cross-beam' });
+    const add = el('button', { type: 'button', className: 'small', text: `Add a ${sub.one}` });
     add.addEventListener('click', () => {
-      tower.cross_beams = [...beamsOf(), {}];
+      tower[sub.key] = [...entries(), {}];
       commit('towers', items);
       build();
     });
