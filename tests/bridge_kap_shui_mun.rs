@@ -1,7 +1,7 @@
 //! The Kap Shui Mun preset (the paper's Sec. 6.2) against the paper's Table 5 and its flutter
 //! conclusion. Its deck is given by Table 4's beam properties (`deck.beam`, main span and side
 //! spans); two numbers are fitted (docs/kap-shui-mun.md): the deck's torsion constant to the
-//! first symmetric torsion and the legs' inertia across to the towers' first sway; the tests of
+//! first symmetric torsion and the upper legs' inertia across to the towers' first sway; the tests of
 //! those are regression guards on the fit. The rest is compared as the model predicts it, each
 //! match of a Table 5 row checked against the deck's own motion.
 
@@ -12,7 +12,8 @@ use stripflutter::structure::modal::{Mode, ModeKind};
 /// Table 5, IFSM column (N2019), its ten modes by nature, and the text's first antisymmetric
 /// torsion (1.3419 Hz, Sec. 6.2.1), each with the shape this model's classes give it: Table 5's
 /// mode 8 "heave mode of the deck" is taken as the next heave mode after the first
-/// antisymmetric one (symmetric heave 2), its modes 9-10 as the towers' sway along the bridge.
+/// antisymmetric one (symmetric heave 2), its modes 9-10 as a near-equal pair of tower modes
+/// (here each tower's own sway across, the deck at rest).
 /// The deck's dominant motion on `modes --modal` (its kinetic energy in heave, lateral and
 /// torsion, with its symmetry) gives every one of these the same name (docs/kap-shui-mun.md).
 const TABLE_5: [(&str, f64); 11] = [
@@ -35,26 +36,27 @@ const TARGET_KEY: f64 = 0.12;
 const TARGET_WORST: f64 = 0.30;
 /// The four key modes of the target.
 const KEY_MODES: [&str; 4] = ["symmetric heave 1", "symmetric lateral 1", "symmetric torsion 1", "antisymmetric heave 1"];
-/// The fitted torsion: the torsion constant, 37.0 m4, is fitted to three digits (+-0.14 % on
-/// J, f ~ sqrt(G J) within +-0.07 % when the deck's share is all of it): the fit put the first
-/// symmetric torsion at 0.7525 Hz (-0.01 %); bound 0.5 %.
+/// The fitted torsion: the torsion constant, 29.7 m4, is fitted to three digits (+-0.17 % on
+/// J, f ~ sqrt(G J) within +-0.09 % when the deck's share is all of it): the fit put the first
+/// symmetric torsion at 0.7526 Hz (+0.01 %); bound 0.5 %.
 const FIT_TOL: f64 = 0.005;
-/// The towers' sway across, each of the pair within 7 % of its Table 5 value: the legs' inertia
-/// across (18 m4, fitted before the rebuild and kept) gives +6.2 % and -1.2 %.
+/// The towers' sway across, each of the pair within 7 % of its Table 5 value: the upper legs'
+/// inertia across (18 m4, fitted to the pair before the rebuild and kept) gives +5.3 % and -3.1 %
+/// with the lower legs' own section below the cross-beam under the deck.
 const TOWER_TOL: f64 = 0.07;
 /// The documented frequencies of this model (docs/kap-shui-mun.md, "The first modes beside
 /// Table 5"), to the four digits the document prints: a change of the preset moves them and
 /// the document together.
 const DOCUMENTED: [(&str, f64); 9] = [
-    ("symmetric heave 1", 0.4355),
-    ("symmetric lateral 1", 0.4363),
-    ("symmetric torsion 1", 0.7525),
-    ("antisymmetric heave 1", 0.7832),
-    ("antisymmetric lateral 1", 0.8033),
-    ("symmetric heave 2", 1.1302),
-    ("tower 3", 1.1365),
-    ("tower 4", 1.1365),
-    ("antisymmetric torsion 1", 1.1882),
+    ("symmetric heave 1", 0.4356),
+    ("symmetric lateral 1", 0.5150),
+    ("symmetric torsion 1", 0.7526),
+    ("antisymmetric heave 1", 0.7829),
+    ("antisymmetric lateral 1", 0.8913),
+    ("symmetric heave 2", 1.1307),
+    ("tower 3", 1.0907),
+    ("tower 4", 1.0907),
+    ("antisymmetric torsion 1", 1.1478),
 ];
 const DOCUMENTED_DIGITS: f64 = 0.00005;
 
@@ -98,21 +100,17 @@ fn kap_shui_mun_modes_beside_table_5() {
         let f = first(&m, shape).frequency_hz;
         assert!((f - documented).abs() < DOCUMENTED_DIGITS, "{shape} {f} Hz, documented {documented}");
     }
-    // The towers' sway along the span: a near-degenerate pair, as Table 5's modes 9-10 (1.1381,
-    // 1.1391 Hz): each tower's own, the deck held at its ends.
+    // A near-degenerate pair of tower modes, as Table 5's modes 9-10 (1.1381, 1.1391 Hz): each
+    // tower's own sway across, the deck at rest (docs/kap-shui-mun.md).
     let towers: Vec<&Mode> = m.iter().filter(|x| x.kind == ModeKind::Tower).collect();
     assert!(towers.len() >= 4);
     assert!((towers[2].frequency_hz / towers[3].frequency_hz - 1.0).abs() < 1e-3);
 }
 
-/// Issue 22's target against Table 5's IFSM column. Not met by this preset on one of its bounds
-/// (docs/kap-shui-mun.md says by how much and why): mean 6.6 %, worst -16.4 %, three of the
-/// four key modes within 12 % (symmetric heave +2.5 %, symmetric torsion 0.0 % fitted,
-/// antisymmetric heave -8.1 %), lateral 1 at -16.4 % (0.4363 against 0.5217 Hz): it is the deck
-/// swaying with the towers, and the legs' inertia across that would lift it puts the towers'
-/// own sway off theirs.
+/// Issue 22's target against Table 5's IFSM column, met: mean 5.5 %, worst -14.5 % (the
+/// antisymmetric torsion), the four key modes +2.5 % (symmetric heave), -1.3 % (lateral 1), 0.0 %
+/// (symmetric torsion, fitted) and -8.1 % (antisymmetric heave).
 #[test]
-#[ignore = "issue 22's target is not met: lateral 1 is -16.4 % (bound 12 %); mean 6.6 %, worst -16.4 %, the other key modes +2.5, 0.0, -8.1 % (docs/kap-shui-mun.md)"]
 fn kap_shui_mun_meets_issue_22s_target() {
     let rows = beside_table_5(&modes());
     let mean = rows.iter().map(|r| r.3.abs()).sum::<f64>() / rows.len() as f64;
@@ -158,29 +156,34 @@ fn kap_shui_mun_deck_has_table_4s_beam_properties() {
 /// The preset's first symmetric heave (mode 3) and torsion (mode 5) as a two-degree-of-freedom
 /// section, written out from the preset's modes (`stripflutter modes kap-shui-mun.json --modal`
 /// gives each mode's generalised mass M and its shape at 401 nodes; the trapezoidal integrals
-/// of the shapes give the mass per length of each): heave 0.43547 Hz, m = M_h / int w_h^2 dy =
-/// 1.49187e7 / 215.229 = 69 316 kg/m; torsion 0.75250 Hz, I = M_t / int alpha_t^2 dy = 9.40830e6 /
-/// 0.707824 = 1.32919e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
+/// of the shapes give the mass per length of each): heave 0.43557 Hz, m = M_h / int w_h^2 dy =
+/// 1.49650e7 / 215.097 = 69 573 kg/m; torsion 0.75265 Hz, I = M_t / int alpha_t^2 dy = 1.06040e7 /
+/// 0.704344 = 1.50551e7 kg m2/m; deck width 35.7 m; damping ratio 0.02 in each (the preset's
 /// Rayleigh damping is anchored at exactly these two modes, so each has 0.02).
-const SECTION_HEAVE_HZ: f64 = 0.43547;
-const SECTION_TORSION_HZ: f64 = 0.75250;
-const SECTION_MASS: f64 = 69_316.0;
-const SECTION_MASS_MOMENT: f64 = 1.32919e7;
+const SECTION_HEAVE_HZ: f64 = 0.43557;
+const SECTION_TORSION_HZ: f64 = 0.75265;
+const SECTION_MASS: f64 = 69_573.0;
+const SECTION_MASS_MOMENT: f64 = 1.50551e7;
 /// The section's frequencies are the preset's modes written to 5 digits.
 const WRITTEN_DIGITS: f64 = 2e-5;
 
 /// The bridge's aerodynamic damping of the two branches is the section's: the uncoupled terms
 /// (H1 on heave, A2 on torsion) are the same integrals over the span that make the masses per
 /// length above, so they agree exactly; the coupling terms do not, since the two shapes differ
-/// (the bridge follows the same two modes, the only heave and torsion modes up to the first
-/// torsion). Far below flutter the coupling is a small part of the aerodynamic damping:
-/// measured at most 2.0e-4 of the aerodynamic part (torsion at 95 m/s; 5.7e-5 before the deck
+/// (the bridge projected on the same two modes, the only heave and torsion modes up to the
+/// first torsion). Far below flutter the coupling is a small part of the aerodynamic damping:
+/// measured at most 1.9e-4 of the aerodynamic part (torsion at 95 m/s; 5.7e-5 before the deck
 /// floated at the towers, whose torsion mode now carries more of the stays' heave). Bound: 3e-4.
 const SECTION_AGREEMENT: f64 = 3e-4;
 
 #[test]
 fn kap_shui_mun_decrements_are_the_two_mode_sections() {
-    let (model, _) = analysis::parse(&examples::example("kap-shui-mun").unwrap()).unwrap();
+    // The section has the heave and the torsion mode; the preset also follows lateral 1 (mode
+    // 4, which carries some torsion and couples): here the bridge is projected on 3 and 5 alone.
+    let mut v = examples::example("kap-shui-mun").unwrap();
+    assert_eq!(v["analysis"]["modes"], serde_json::json!([3, 4, 5]));
+    v["analysis"]["modes"] = serde_json::json!([3, 5]);
+    let (model, _) = analysis::parse(&v).unwrap();
     let r = analysis::run(&model, &mut |_| true).unwrap();
     let section = serde_json::json!({
         "section": {"width": 35.7, "mass": SECTION_MASS, "mass_moment": SECTION_MASS_MOMENT,
@@ -272,9 +275,9 @@ fn deck_energy_shares() -> Vec<(usize, f64, [f64; 3], bool)> {
 /// The rows of Table 5 are matched to this model's modes by the engine's class names
 /// ([`TABLE_5`]); the deck's own motion agrees with every one of them, and no other mode that
 /// moves the deck mostly in heave lies nearer Table 5's mode 8 (1.0032 Hz) than the one matched
-/// to it. A deck mode: at least 0.4 of its kinetic energy in the deck (measured: 0.505 for the
-/// antisymmetric torsion, whose towers carry the rest, to 0.991); a tower mode: at most 0.1
-/// (measured: 0.000-0.057); a mode counts as moving the deck in heave above the tower bound.
+/// to it. A deck mode: at least 0.4 of its kinetic energy in the deck (measured: 0.491 for the
+/// antisymmetric torsion, whose towers carry the rest, to 0.993); a tower mode: at most 0.1
+/// (measured: 0.000-0.034); a mode counts as moving the deck in heave above the tower bound.
 const DECK_MODE_SHARE: f64 = 0.4;
 const TOWER_MODE_SHARE: f64 = 0.1;
 

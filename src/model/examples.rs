@@ -236,10 +236,17 @@ fn great_belt_buffeting(c: [f64; 7], coherence: Option<(f64, f64)>) -> Value {
 
 /// The Kap Shui Mun deck's torsion constant J [m^4], fitted to Table 5's first symmetric
 /// torsion (0.7526 Hz): the first of the preset's two fitted numbers.
-pub const KSM_TORSION_CONSTANT: f64 = 37.0;
-/// The Kap Shui Mun towers' legs' second moment across the bridge [m^4], fitted to Table 5's
-/// first tower sway (0.2113 Hz): the second fitted number.
+pub const KSM_TORSION_CONSTANT: f64 = 29.7;
+/// The Kap Shui Mun towers' upper legs' second moment across the bridge [m^4] (above the
+/// cross-beam under the deck), fitted to Table 5's first tower sway (0.2113, 0.2409 Hz): the
+/// second fitted number.
 pub const KSM_LEG_INERTIA_ACROSS: f64 = 18.0;
+/// The Kap Shui Mun towers' chosen leg section, a hollow rectangle 9 m along the bridge by 6 m
+/// across with 0.8 m walls: `(A [m^2], I_along [m^4], I_across [m^4])` =
+/// `(9 x 6 - 7.4 x 4.4, (6 x 9^3 - 4.4 x 7.4^3) / 12, (9 x 6^3 - 7.4 x 4.4^3) / 12)`, rounded.
+pub const KSM_LEG_SECTION: (f64, f64, f64) = (21.44, 215.9, 109.5);
+/// Height of the cross-beam under the deck z [m], the top of the towers' lower legs.
+pub const KSM_LOWER_LEGS_TOP: f64 = -8.0;
 
 /// The Kap Shui Mun bridge, the paper's second case (Sec. 6.2, Tables 4 and 5): a cable-stayed
 /// bridge of 80 + 80 + 430 + 80 + 80 m, as one strip model of deck, towers, piers and 176 stays.
@@ -289,19 +296,21 @@ fn kap_shui_mun() -> Value {
     };
     // Towers: H-shaped, 150 m tall (W), at 160 and 590 m (80 + 80 and 750 - 160, W); the deck's
     // top at z = 0, so with the 47 m navigation clearance (W) and the box depth the pile caps are
-    // at z = -53 m and the tops at 97 m. Legs through the deck's top edges (nodes 0 and 1): area
-    // 20 m2 and 200 m4 along the bridge (a hollow 9 m x 6 m leg with 0.8 m walls, chosen),
-    // inertia across fitted to the towers' first sway (N2019 Table 5 modes 1-2): fitted number 2
-    // of 2; G50 concrete (W), E 34 GPa (chosen). Cross-beams under the deck and at the top
-    // (chosen). At the towers the deck is held across only (wind bearings), carried vertically
+    // at z = -53 m and the tops at 97 m. Legs through the deck's top edges (nodes 0 and 1) of a
+    // chosen section (KSM_LEG_SECTION); below the cross-beam under the deck (the lower legs,
+    // `segments`) its own inertia across, above it the inertia across fitted to the towers'
+    // first sway (N2019 Table 5 modes 1-2): fitted number 2 of 2; G50 concrete (W), E 34 GPa
+    // (chosen). Cross-beams under the deck and at the top (chosen). At the towers the deck is held across only (wind bearings), carried vertically
     // by the stays alone (a floating deck, chosen: no record of the bearings was found; with
     // vertical bearings at the towers Table 5's mode 8, a heave mode near 1.0 Hz, has no
     // counterpart below 2.0 Hz, docs/kap-shui-mun.md).
+    let (leg_area, leg_along, leg_across) = KSM_LEG_SECTION;
     let tower = |name: &str, at: f64| {
-        json!({"name": name, "at": at, "legs": [0, 1], "base": -53.0, "top": 97.0, "area": 20.0,
-               "inertia_along": 200.0, "inertia_across": KSM_LEG_INERTIA_ACROSS, "material": "concrete", "sections": 10,
+        json!({"name": name, "at": at, "legs": [0, 1], "base": -53.0, "top": 97.0, "area": leg_area,
+               "inertia_along": leg_along, "inertia_across": KSM_LEG_INERTIA_ACROSS, "material": "concrete", "sections": 10,
                "connection": ["u"],
-               "cross_beams": [{"height": -8.0, "area": 10.0, "inertia": 20.0}, {"height": 90.0, "area": 8.0, "inertia": 10.0}]})
+               "segments": [{"to": KSM_LOWER_LEGS_TOP, "inertia_across": leg_across}],
+               "cross_beams": [{"height": KSM_LOWER_LEGS_TOP, "area": 10.0, "inertia": 20.0}, {"height": 90.0, "area": 8.0, "inertia": 10.0}]})
     };
     // Piers: one in each back span, 80 m from each tower (W), under the bottom flange (nodes 3
     // and 2), 12 m2 and 40 m4 (chosen), bearings holding the deck vertically and across,
@@ -315,7 +324,8 @@ fn kap_shui_mun() -> Value {
             H towers 150 m high, 176 stays, B = 35.7 m, Table 4's main-span and side-span decks. Cited: spans, towers, stays, \
             clearance, B, Table 4, the erected units' 500 t per 8.7 m. Chosen (docs/kap-shui-mun.md): the deck by its beam \
             properties (deck.beam: Table 4's E, nu and inertias, 64 t/m main span, 106.5 t/m side spans), its torsion constant \
-            fitted to the torsion (0.7526 Hz), stays sized for dead load at 550 MPa, tower legs fitted to the towers' sway (0.21 Hz), piers, \
+            fitted to the torsion (0.7526 Hz), stays sized for dead load at 550 MPa, the towers' lower legs of a chosen hollow section \
+            (towers[].segments), the upper legs fitted to the towers' sway (0.21 Hz), piers, \
             bearings (the deck floating vertically at the towers). Flutter uses flat-plate derivatives, not the measured ones (the paper gives no numbers): \
             no flutter to 95 m/s, as the paper finds.",
         "deck": {
@@ -334,8 +344,8 @@ fn kap_shui_mun() -> Value {
         "mesh": {"sections": 100},
         // Held along the span at both ends (abutments, chosen), on the bottom flange's corners.
         "supports": {"start": {"restrain": ["u", "v", "w"], "nodes": [2, 3]}, "end": {"restrain": ["u", "v", "w"], "nodes": [2, 3]}},
-        // Enough modes to reach the towers' sway along the bridge and the antisymmetric torsion
-        // (Table 5 modes 9-10 and the text's 1.3419 Hz) past the towers' higher modes.
+        // Enough modes to reach the towers' pair (Table 5 modes 9-10) and the antisymmetric
+        // torsion (the text's 1.3419 Hz) past the towers' higher modes.
         "modes": 30,
         "towers": [tower("west", 160.0), tower("east", 590.0), pier("west pier", 80.0), pier("east pier", 670.0)],
         "stay_layouts": [
@@ -346,7 +356,11 @@ fn kap_shui_mun() -> Value {
         // Damping ratio 0.02 (N2019 6.2.3), Rayleigh at the first symmetric heave and torsion (chosen).
         "damping_ratio": 0.02,
         "derivatives": {"theodorsen": "jones"},
-        "analysis": {"method": "multi_mode", "damping": "rayleigh"},
+        // Followed (and projected on): the first symmetric heave, lateral and torsion modes (3, 4,
+        // 5; chosen). The default takes heave and torsion modes only, but lateral 1 carries 0.12
+        // of its kinetic energy in the deck's twist and its branch is the one that flutters first
+        // with flat-plate forces (near 285 m/s: docs/kap-shui-mun.md); without it, 380 m/s.
+        "analysis": {"method": "multi_mode", "damping": "rayleigh", "modes": [3, 4, 5]},
         "wind_speed": {"from": 5.0, "to": 95.0, "step": 5.0}
     })
 }

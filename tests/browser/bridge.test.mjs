@@ -79,3 +79,27 @@ test('bridge tab: a bad tower field is shown next to it, named by the engine', a
   assert.equal(await waitRun(page), 'invalid');
   assert.match(await page.getByTestId('error').textContent(), /towers\[0\]\.area/);
 });
+
+test('bridge tab: a tower’s leg segments are edited in its entry and checked by the engine', async ({ page, url }) => {
+  await kapShuiMun(page, url);
+  // The preset's lower legs: only I across differs from the leg's own (the fields left empty).
+  const across = page.locator('[name="towers[0].segments[0].inertia_across"]');
+  assert.equal(await across.inputValue(), '109.5');
+  assert.equal(await page.locator('[name="towers[0].segments[0].to"]').inputValue(), '-8');
+  const area = page.locator('[name="towers[0].segments[0].area"]');
+  assert.equal(await area.inputValue(), '');
+  assert.ok((await area.getAttribute('placeholder')).length > 0, 'the empty field shows what it defaults to');
+  // A segment's top above the tower's is refused, named by its path, before any run.
+  await page.locator('[name="towers[0].segments[0].to"]').fill('200');
+  await page.waitForSelector(`${panel}[data-drawing="invalid"]`);
+  const line = page.locator('[data-error-for="towers[0].segments[0].to"]');
+  assert.ok(await line.isVisible());
+  assert.match(await line.textContent(), /below the tower's top/);
+  // Removed, the tower has no segments left in the model.
+  await page.locator(`${panel} .bridge-segments button`, { hasText: 'Remove segment' }).first().click();
+  await page.waitForSelector(`${panel}[data-drawing="drawn"]`);
+  const towers = await page.evaluate(() => window.stripflutter.form.toModel().model.towers);
+  assert.equal(towers[0].segments, undefined);
+  assert.deepEqual(towers[1].segments, [{ to: -8, inertia_across: 109.5 }]);
+  assert.equal(await page.locator('[name="towers[0].segments[0].to"]').count(), 0);
+});
