@@ -310,3 +310,22 @@ fn kap_shui_mun_table_5_matches_agree_with_the_decks_motion() {
         }
     }
 }
+
+/// Without `analysis.modes` the engine follows heave and torsion modes only (3 and 5 here) and
+/// leaves lateral 1 out, though its section twists (0.12 of its kinetic energy in the deck's
+/// twist, [`deck_energy_shares`]) and its branch is the one that flutters first: the run says
+/// so, naming the mode. The preset lists it and gets no such warning.
+#[test]
+fn kap_shui_mun_default_modes_warn_that_lateral_1_twists() {
+    let mut v = examples::example("kap-shui-mun").unwrap();
+    v["analysis"].as_object_mut().unwrap().remove("modes");
+    let (model, _) = analysis::parse(&v).unwrap();
+    let r = analysis::run(&model, &mut |_| true).unwrap();
+    let unfollowed: Vec<&String> = r.warnings.iter().filter(|w| w.contains("is not followed")).collect();
+    assert_eq!(unfollowed.len(), 1, "{:?}", r.warnings);
+    assert!(unfollowed[0].starts_with("mode 4 (symmetric lateral 1,"), "{}", unfollowed[0]);
+    assert_eq!(r.flutter.branches.iter().map(|b| b.mode).collect::<Vec<_>>(), vec![3, 5]);
+    let (model, _) = analysis::parse(&examples::example("kap-shui-mun").unwrap()).unwrap();
+    let r = analysis::run(&model, &mut |_| true).unwrap();
+    assert!(!r.warnings.iter().any(|w| w.contains("is not followed")), "{:?}", r.warnings);
+}

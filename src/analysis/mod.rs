@@ -607,6 +607,48 @@ fn chosen_mode_warnings(model: &Model, modes: &[Mode]) -> Vec<String> {
     out
 }
 
+/// Fraction of a mode's deck motion that is twist above which the default choice, which follows
+/// heave and torsion modes only, warns that it leaves the mode out: a lateral mode whose section
+/// twists by `(B/2) alpha` of a twentieth of its motion takes the self-excited moment and lift
+/// (Kap Shui Mun's lateral 1 twists by 0.23 of its motion and its branch flutters first: 285
+/// against 380 m/s without it, docs/kap-shui-mun.md); a flat plate's lateral modes twist by
+/// round-off. Chosen.
+const UNFOLLOWED_TWIST: f64 = 0.05;
+
+/// Warnings about the default choice of modes (no `analysis.modes`): a mode below the highest
+/// followed one that the choice leaves out although its section twists, `int ((B/2) alpha)^2 dy`
+/// over `int (u^2 + w^2 + ((B/2) alpha)^2) dy` above [`UNFOLLOWED_TWIST`] at the middle of the
+/// width (the sampled shape of [`modal::mode_shape`]).
+fn unfollowed_twist_warnings(model: &Model, deck: &DeckModel, modes: &[Mode], chosen: &[usize]) -> Vec<String> {
+    if model.analysis.modes.is_some() {
+        return Vec::new();
+    }
+    let Some(top) = chosen.iter().filter_map(|&c| modes.get(c - 1)).map(|m| m.frequency_hz).reduce(f64::max) else { return Vec::new() };
+    let half = 0.5 * deck.width();
+    modes
+        .iter()
+        .filter(|m| !chosen.contains(&m.number) && m.kind != ModeKind::Rigid && m.frequency_hz < top)
+        .filter_map(|m| {
+            let shape = modal::mode_shape(deck, &m.vector, SHAPE_SAMPLES);
+            let twist: f64 = shape.rotation.iter().map(|a| (half * a).powi(2)).sum();
+            let all: f64 = twist + shape.u.iter().chain(&shape.w).map(|x| x * x).sum::<f64>();
+            let share = twist / all;
+            (all > 0.0 && share > UNFOLLOWED_TWIST).then(|| {
+                format!(
+                    "mode {} ({}, {} Hz) is not followed (the default follows heave and torsion modes up to {} Hz) although its section \
+                     twists by {:.0} % of its motion: its branch takes the self-excited forces and may be the one that flutters; \
+                     list it in analysis.modes to follow it",
+                    m.number,
+                    m.shape,
+                    short(m.frequency_hz),
+                    short(top),
+                    100.0 * share
+                )
+            })
+        })
+        .collect()
+}
+
 fn branch_results(sweep: &flutter::Sweep) -> Vec<BranchResult> {
     sweep
         .branches
@@ -967,7 +1009,8 @@ pub fn deck_setup(model: &Model) -> Result<DeckSetup> {
     let needed = model.analysis.modes.as_ref().and_then(|l| l.iter().max().copied()).unwrap_or(0).max(model.modes);
     let s = structure(model, needed)?;
     let chosen = chosen_modes(model, &s.modes)?;
-    let warnings = chosen_mode_warnings(model, &s.modes);
+    let mut warnings = chosen_mode_warnings(model, &s.modes);
+    warnings.extend(unfollowed_twist_warnings(model, &s.deck, &s.modes, &chosen));
     let kinematics = section_kinematics(model, &s.deck)?;
     Ok(DeckSetup { deck: s.deck, modes: s.modes, chosen, kinematics, warnings, bridge: s.bridge, flutter_vector: None })
 }
