@@ -79,3 +79,39 @@ test('bridge tab: a bad tower field is shown next to it, named by the engine', a
   assert.equal(await waitRun(page), 'invalid');
   assert.match(await page.getByTestId('error').textContent(), /towers\[0\]\.area/);
 });
+
+test('bridge tab: full-mode shows its estimated time from the speeds and factorisations its steps imply, adaptive below the grid (before and after a run)', async ({ page, url }) => {
+  await kapShuiMun(page, url);
+  const warning = () => page.getByTestId('size-warning').textContent();
+  // Nothing runs while the form is edited: the estimate is read from the form, not from a run.
+  await page.selectOption('[name="analysis.method"]', 'full_mode');
+  await page.waitForFunction(() => /whole bridge: about/.test(document.getElementById('size-warning').textContent));
+  const grid = await warning();
+  // The preset's 5 to 95 m/s by 5: 19 speeds, two followed branches.
+  assert.match(grid, /all 19 wind speeds solved/, grid);
+  await page.selectOption('[name="analysis.steps"]', 'adaptive');
+  await page.waitForFunction(() => /adaptive steps/.test(document.getElementById('size-warning').textContent));
+  const adaptive = await warning();
+  assert.match(adaptive, /about 12 of 19 wind speeds solved/, adaptive);
+  assert.notEqual(await page.evaluate(() => document.body.dataset.run), 'running');
+  const seconds = (text) => Number(/about ([0-9.]+) s/.exec(text)[1]);
+  const factorisations = (text) => Number(/about ([0-9]+) factorisations/.exec(text)[1]);
+  assert.ok(seconds(adaptive) < seconds(grid), `adaptive ${adaptive} against grid ${grid}`);
+  assert.ok(factorisations(adaptive) < factorisations(grid), `adaptive ${adaptive} against grid ${grid}`);
+  // Then the run itself, twice (the first run after the page loads is partly in V8's baseline
+  // code; the estimate is for the compiled module, as the browser bench measures it): the estimate
+  // within ESTIMATE_FACTOR of the faster run's time in the worker. A warning, not a bill: this
+  // shared machine's runs scatter by 2x, and a point's cost varies with the branches' state
+  // (docs/performance.md, "The page's full-mode estimate").
+  const ESTIMATE_FACTOR = 3;
+  const times = [];
+  for (let i = 0; i < 2; i++) {
+    await page.getByTestId('run').click();
+    assert.equal(await waitRun(page), 'done');
+    times.push(await page.evaluate(() => window.stripflutter.state.result.elapsed_ms));
+  }
+  const ms = Math.min(...times);
+  const estimate = seconds(await warning()) * 1000;
+  console.log(`       estimated ${estimate} ms; the runs ${times.join(", ")} ms`);
+  assert.ok(ms < estimate * ESTIMATE_FACTOR && ms > estimate / ESTIMATE_FACTOR, `estimated ${estimate} ms, the run took ${ms} ms`);
+});

@@ -193,24 +193,69 @@ export function estimateCost(model) {
   const [from, to, step] = ['from', 'to', 'step'].map((k) => Number(w[k] ?? fields.defaultValue(`wind_speed.${k}`)));
   const speeds = Math.max(1, Math.floor((to - from) / step) + 1 || 150);
   const full = model.analysis?.method === 'full_mode';
-  const perSweep = full ? 0.3 : 0.02;
   const bytes = INSTANCE_BYTES + (full ? 3 * 16 * n * (4 * kd + 1) : 4 * 8 * n * (kd + 1));
-  if (full && model.towers?.length) return bridgeFullCost(model, speeds);
-  return { unknowns: n, seconds: perSweep * (n / 135) ** 1.5 * (speeds / 150), megabytes: bytes / 1e6 };
+  if (full && model.towers?.length) return bridgeFullCost(model, speeds, n, kd);
+  if (full) {
+    const work = fullModeWork(model, speeds);
+    return { unknowns: n, seconds: fullModeSeconds(work, n, kd), megabytes: bytes / 1e6, work };
+  }
+  return { unknowns: n, seconds: 0.02 * (n / 135) ** 1.5 * (speeds / 150), megabytes: bytes / 1e6 };
 }
 
 /**
- * Full-mode of a whole bridge (towers and stays, issue 22): scaled from the one bridge measured,
- * `kap-shui-mun` (1539 unknowns, 100 sections, 176 stays; docs/performance.md "Full-mode flutter
- * of whole bridges"): 2.9 s in Chromium for its 19 wind speeds below flutter (the browser
- * bench; 1.1 s native), so ~0.15 s a speed, with the profile LU's cost growing as the square of the sections
- * (band plus border); 24 MB above the multi-mode run's memory, growing alike. A rough figure:
- * near flutter a speed costs more factorisations (the extended study 350 to 550 m/s: see there).
+ * The full-mode sweep's work (issue 22): its factorisations of `P(lambda)` and its iteration steps
+ * (each one solve with a kept factorisation and the pencil's products), per followed branch and
+ * wind speed solved, as measured (`Sweep::factorisations`, `Sweep::steps`; docs/performance.md
+ * "The page's full-mode estimate"): on the grid every requested speed is solved, at 1.1
+ * factorisations and 4.5 steps (`seed-plate-full` 2x10 and 8x80 on its 1 m/s grid: 1.04 and 1.14,
+ * 4.4 and 4.5); with adaptive steps (`analysis.steps = "adaptive"`) about `ADAPTIVE_SOLVED` of
+ * them, at 0.3 factorisations and 3.8 steps (0.34 and 0.30, 3.8 both). Near a whole bridge's flutter
+ * a point costs more (Kap Shui Mun 350 to 550 m/s: 3.7 factorisations grid, 1.7 adaptive), so there
+ * the estimate is low by up to 3x.
  */
-function bridgeFullCost(model, speeds) {
-  const grow = (Number(model.mesh?.sections ?? fields.defaultValue('mesh.sections')) / 100) ** 2;
-  return { unknowns: null, bridge: true, seconds: 0.15 * speeds * grow, megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6 };
+export function fullModeWork(model, speeds) {
+  const adaptive = model.analysis?.steps === 'adaptive';
+  const branches = Math.max(1, model.analysis?.modes?.length ?? 2);
+  const solved = adaptive ? Math.min(speeds, Math.ceil(ADAPTIVE_SOLVED * speeds)) : speeds;
+  const per = adaptive ? { factorisations: 0.3, steps: 3.8 } : { factorisations: 1.1, steps: 4.5 };
+  return { adaptive, branches, speeds, solved, factorisations: per.factorisations * branches * solved, steps: per.steps * branches * solved };
 }
+/**
+ * Speeds adaptive steps solve, as a fraction of the requested grid's: measured 0.53 (the plate, 1 to
+ * 150 by 1 m/s), 0.66 and 0.68 (Kap Shui Mun 350 to 550 and 5 to 95 by 5 m/s). On a finer grid
+ * they solve a smaller fraction (the steps grow from the grid's own), so the estimate is then high.
+ */
+const ADAPTIVE_SOLVED = 0.6;
+/**
+ * Seconds in Chromium of a full-mode run of `work` on `n` unknowns with half-bandwidth `kd`
+ * (`sweep`: the profile LU's cost over a band LU's, 1 for a deck): a band LU costs `~ n kd^2`
+ * complex multiply-adds, a step `~ n kd` (a solve reads the factors once: memory-bound), and the
+ * modal analysis, divergence and buffeting beside the sweep about `OVERHEAD_SECONDS n kd`. Fitted
+ * to the browser bench's `seed-plate-full` 8x80 adaptive run (4.9 s in wasm: 48 factorisations of
+ * about 36 ms, 595 steps of about 3.5 ms, 0.5 s beside them; docs/performance.md, "The page's
+ * full-mode estimate").
+ */
+function fullModeSeconds(work, n, kd, sweep = 1) {
+  return OVERHEAD_SECONDS * n * kd + sweep * (work.factorisations * FACTOR_SECONDS * n * kd * kd + work.steps * STEP_SECONDS * n * kd);
+}
+const FACTOR_SECONDS = 8e-10;
+const STEP_SECONDS = 1e-8;
+const OVERHEAD_SECONDS = 1.4e-6;
+
+/**
+ * Full-mode of a whole bridge (towers and stays, issue 22): the deck's `n` unknowns and band `kd`
+ * as for a deck, the work as the chosen steps imply (`fullModeWork`), and the profile LU on the
+ * bridge's envelope (the deck's band plus the towers' border) `BRIDGE_FACTOR` times a band LU's
+ * cost: fitted to `kap-shui-mun` in Chromium (the browser bench: 5 to 95 m/s 0.61 s, 350 to 450
+ * m/s 0.87 s grid, 0.67 s adaptive; estimated 0.96, 1.05 and 0.44 s); memory 24 MB above the
+ * multi-mode run's at 100 sections, growing as the square of the sections.
+ */
+function bridgeFullCost(model, speeds, n, kd) {
+  const grow = (Number(model.mesh?.sections ?? fields.defaultValue('mesh.sections')) / 100) ** 2;
+  const work = fullModeWork(model, speeds);
+  return { unknowns: null, bridge: true, seconds: fullModeSeconds(work, n, kd, BRIDGE_FACTOR), megabytes: (INSTANCE_BYTES + 24e6 * grow) / 1e6, work };
+}
+const BRIDGE_FACTOR = 2;
 /** The wasm instance before a run (code, data, stack), measured after a 1 x 1 run: 1.5 MB. */
 const INSTANCE_BYTES = 1.5e6;
 
@@ -226,10 +271,17 @@ function updateSizeWarning(model) {
   $('size-warning').textContent = refused
     ? `Too large to run: ${cost.unknowns} unknowns, above the limit of ${limit} (fewer strips or sections).`
     : cost?.bridge
-      ? `Full-mode on the whole bridge: about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB (estimated).`
+      ? `Full-mode on the whole bridge: about ${formatValue(cost.seconds, 2)} s${workText(cost.work)} and ${formatValue(cost.megabytes, 2)} MB (estimated).`
       : big
-        ? `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s and ${formatValue(cost.megabytes, 2)} MB.`
+        ? `Large model: ${cost.unknowns} unknowns, about ${formatValue(cost.seconds, 2)} s${workText(cost.work)} and ${formatValue(cost.megabytes, 2)} MB.`
         : '';
+}
+
+/** What a full-mode estimate counts (`fullModeWork`), in words; nothing for multi-mode. */
+function workText(work) {
+  if (!work) return '';
+  const solved = work.adaptive ? `adaptive steps, about ${work.solved} of ${work.speeds} wind speeds solved` : `all ${work.speeds} wind speeds solved`;
+  return ` (${solved}, about ${Math.round(work.factorisations)} factorisations)`;
 }
 
 /** Thresholds above which the page warns before a run (it still runs; Rust refuses past its limit). */
