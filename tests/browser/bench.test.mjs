@@ -25,7 +25,20 @@ const MESHES = [[2, 10], [4, 20]];
 const FULL_MODE_UNKNOWNS = 3000;
 /** The study timed over 1, 2 and all workers: 16 full-mode points of the paper's 2x10 plate. */
 const STUDY = { preset: 'seed-plate-full', vary: 'deck.thickness', from: 0.6, to: 1.2, steps: 16 };
-const NATIVE = path.join(root, 'target', 'release', 'stripflutter');
+const NATIVE = path.join(process.env.CARGO_TARGET_DIR ? path.resolve(process.env.CARGO_TARGET_DIR) : path.join(root, 'target'), 'release', 'stripflutter');
+/**
+ * Issue 22's full-mode speed cases: Kap Shui Mun's extended study around the flat-plate flutter
+ * (tests/bridge_full_mode.rs), full-mode on the whole bridge, on the grid and with adaptive steps,
+ * and the paper's plate on 8 x 80 (2933 unknowns) with adaptive steps (its grid run takes tens of
+ * seconds: docs/performance.md).
+ */
+const ISSUE_22 = [
+  { preset: 'kap-shui-mun', wind_speed: { from: 350, to: 450, step: 5 }, steps: 'grid' },
+  { preset: 'kap-shui-mun', wind_speed: { from: 350, to: 450, step: 5 }, steps: 'adaptive' },
+  { preset: 'seed-plate-full', mesh: { strips: 8, sections: 80 }, steps: 'adaptive' },
+];
+/** Issue 22: adaptive steps refine the same crossing as the grid, so U_F agrees to this. */
+const SAME_CRITICAL = 1e-6;
 
 /** Median in-process time [ms] of the native `run` of `json`, or null without a release build. */
 function nativeMs(json) {
@@ -162,6 +175,33 @@ test('bench: wasm timings in Chromium (recorded in test-output/browser-bench.jso
       out.presets.push({ preset: name, method, unknowns: times.unknowns, critical_wind_speed: times.u, median_in_wasm_ms: inWasm, native_ms: native, wasm_over_native: native ? inWasm / native : null });
     }
   }
+  // Issue 22: Kap Shui Mun's full-mode row is timed, not skipped.
+  const ksm = out.presets.find((r) => r.preset === 'kap-shui-mun' && r.method === 'full_mode');
+  assert.ok(ksm && ksm.median_in_wasm_ms > 0, `kap-shui-mun full_mode: ${ksm?.note ?? 'no row'}`);
+  // Issue 22: the extended study, on the grid and with adaptive steps (the same U_F), and 8 x 80.
+  out.issue_22 = [];
+  for (const c of ISSUE_22) {
+    const preset = await page.evaluate((n) => JSON.parse(window.stripflutter.example(n)), c.preset);
+    const model = { ...preset, analysis: { ...preset.analysis, method: 'full_mode', steps: c.steps } };
+    if (c.wind_speed) model.wind_speed = c.wind_speed;
+    if (c.mesh) model.mesh = c.mesh;
+    const json = JSON.stringify(model);
+    const times = await page.evaluate(async ({ json, repeats }) => {
+      const all = [];
+      let last;
+      for (let i = 0; i < repeats; i++) {
+        last = await window.stripflutter.engine.call('run', [json]);
+        all.push(last.elapsed_ms);
+      }
+      return { all, unknowns: last.unknowns, u: last.flutter.critical_wind_speed, solved: last.flutter.branches[0].wind_speed.length };
+    }, { json, repeats: REPEATS });
+    out.issue_22.push({ ...c, unknowns: times.unknowns, critical_wind_speed: times.u, speeds_solved: times.solved, median_in_wasm_ms: median(times.all), all_ms: times.all, native_ms: nativeMs(json) });
+  }
+  const [grid, adaptive, plate] = out.issue_22;
+  assert.ok(grid.critical_wind_speed > 0, 'the extended study finds its flutter');
+  assertClose(adaptive.critical_wind_speed, grid.critical_wind_speed, SAME_CRITICAL, 'adaptive against grid U_F');
+  // The plate's flutter on 8 x 80 (docs/performance.md: 112.0786 m/s) against the two-degree-of-freedom check.
+  assertClose(plate.critical_wind_speed, TWO_DOF_SPEED, TWO_DOF, '8 x 80 full-mode against the 2-DOF check');
   // The study pool: the same 16-point study with 1, 2 and all workers (results identical).
   const all = await page.evaluate(() => window.stripflutter.studyEngine.size);
   const study = await page.evaluate(async ({ s, counts }) => {
@@ -185,6 +225,7 @@ test('bench: wasm timings in Chromium (recorded in test-output/browser-bench.jso
   console.log(`       first result ${out.first_result_ms.median.toFixed(0)} ms; wasm ${out.wasm.bytes} B (${out.wasm.gzip_bytes} B gzip)`);
   for (const r of out.runs) console.log(`       ${r.mesh} ${r.method}: ${r.median_ms.toFixed(1)} ms (${r.unknowns} unknowns), wasm/native ${r.wasm_over_native?.toFixed(2) ?? '-'}`);
   for (const r of out.presets) console.log(`       ${r.preset} ${r.method}: ${r.note ?? `${r.median_in_wasm_ms.toFixed(1)} ms in wasm (${r.unknowns} unknowns), wasm/native ${r.wasm_over_native?.toFixed(2) ?? '-'}`}`);
+  for (const r of out.issue_22) console.log(`       ${r.preset} ${r.mesh ? `${r.mesh.strips}x${r.mesh.sections}` : `${r.wind_speed.from}-${r.wind_speed.to} m/s`} full_mode ${r.steps}: ${r.median_in_wasm_ms.toFixed(0)} ms in wasm, native ${r.native_ms?.toFixed(0) ?? '-'} ms, ${r.speeds_solved} speeds solved, U_F ${r.critical_wind_speed}`);
   for (const r of out.study_speedup.rows) console.log(`       study ${STUDY.steps} points, ${r.workers} worker(s): ${r.ms.toFixed(0)} ms, speed-up ${r.speedup.toFixed(2)}`);
   assert.deepEqual(problems, []);
 });
