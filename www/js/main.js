@@ -171,8 +171,8 @@ function markEdited() {
 
 /**
  * Cost of a deck model before running. Time from the measured scaling (docs/performance.md): in
- * Chromium the 2x10 plate (135 unknowns) takes ~20 ms multi-mode and ~0.3 s full-mode, growing as
- * about n^1.5. Memory is what the run allocates in the worker's wasm instance (measured as its
+ * Chromium the 2x10 plate (135 unknowns) takes ~20 ms multi-mode, growing as about n^1.5;
+ * full-mode from the work its steps imply (`fullModeWork`, `fullModeSeconds`). Memory is what the run allocates in the worker's wasm instance (measured as its
  * linear memory after the run, docs/performance.md "In Chromium"): the instance itself (~1.5 MB),
  * and, full-mode, three complex band LU factorisations of P(lambda) alive at once (two kept, one
  * being built), each `n (4 kd + 1)` complex numbers for the half-bandwidth `kd = 12 (strips + 1)
