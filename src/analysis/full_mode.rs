@@ -211,10 +211,13 @@ impl flutter::Pencil for FullPencil<'_> {
         // additions stay inside it.
         p.add_symmetric(&[(lambda * lambda + lambda * a, &s.deck.mass_band), (lambda * b + one, &s.deck.stiffness_band)])
             .expect("P's band holds the structural band");
+        // The load's term of P, -(lambda C_aer + K_aer) per unit weight, once per (alpha, beta).
+        let term: [[Complex<f64>; 3]; 3] =
+            std::array::from_fn(|alpha| std::array::from_fn(|beta| -(lambda * self.damping[(alpha, beta)] + self.stiffness[(alpha, beta)])));
         s.load.entries(|i, j, alpha, beta, w| {
-            let (c, k) = (self.damping[(alpha, beta)], self.stiffness[(alpha, beta)]);
-            if c != 0.0 || k != 0.0 {
-                p.add(i, j, -(lambda * (w * c) + w * k)).expect("P's band holds the load's reach");
+            let t = term[alpha][beta];
+            if t != Complex::new(0.0, 0.0) {
+                p.add(i, j, t * w).expect("P's band holds the load's reach");
             }
         });
         match p.lu() {
