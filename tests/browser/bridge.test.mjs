@@ -103,3 +103,26 @@ test('bridge tab: a tower’s leg segments are edited in its entry and checked b
   assert.deepEqual(towers[1].segments, [{ to: -8, inertia_across: 109.5 }]);
   assert.equal(await page.locator('[name="towers[0].segments[0].to"]').count(), 0);
 });
+
+test('bridge tab: full-mode shows its estimated time from the speeds and factorisations its steps imply, adaptive below the grid', async ({ page, url }) => {
+  await kapShuiMun(page, url);
+  const warning = () => page.getByTestId('size-warning').textContent();
+  // Nothing runs while the form is edited: the estimate is read from the form, not from a run.
+  await page.selectOption('[name="analysis.method"]', 'full_mode');
+  await page.waitForFunction(() => /whole bridge: about/.test(document.getElementById('size-warning').textContent));
+  const grid = await warning();
+  // The preset's 5 to 95 m/s by 5: 19 speeds.
+  assert.match(grid, /all 19 wind speeds solved/, grid);
+  await page.selectOption('[name="analysis.steps"]', 'adaptive');
+  await page.waitForFunction(() => /adaptive steps/.test(document.getElementById('size-warning').textContent));
+  const adaptive = await warning();
+  assert.match(adaptive, /about 12 of 19 wind speeds solved/, adaptive);
+  assert.notEqual(await page.evaluate(() => document.body.dataset.run), 'running');
+  const seconds = (text) => Number(/about ([0-9.]+) s/.exec(text)[1]);
+  const factorisations = (text) => Number(/about ([0-9]+) factorisations/.exec(text)[1]);
+  assert.ok(seconds(adaptive) < seconds(grid), `adaptive ${adaptive} against grid ${grid}`);
+  assert.ok(factorisations(adaptive) < factorisations(grid), `adaptive ${adaptive} against grid ${grid}`);
+  // How close the estimate comes to a run's time is the browser bench's figure
+  // (docs/performance.md, "The page's full-mode estimate"), not asserted here: a timed test on a
+  // shared machine would race its load.
+});
