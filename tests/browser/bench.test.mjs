@@ -33,8 +33,8 @@ const NATIVE = path.join(process.env.CARGO_TARGET_DIR ? path.resolve(process.env
  * seconds: docs/performance.md).
  */
 const ISSUE_22 = [
-  { preset: 'kap-shui-mun', wind_speed: { from: 350, to: 450, step: 5 }, steps: 'grid' },
-  { preset: 'kap-shui-mun', wind_speed: { from: 350, to: 450, step: 5 }, steps: 'adaptive' },
+  { preset: 'kap-shui-mun', wind_speed: { from: 250, to: 350, step: 5 }, steps: 'grid' },
+  { preset: 'kap-shui-mun', wind_speed: { from: 250, to: 350, step: 5 }, steps: 'adaptive' },
   { preset: 'seed-plate-full', mesh: { strips: 8, sections: 80 }, steps: 'adaptive' },
 ];
 /** Issue 22: adaptive steps refine the same crossing as the grid, so U_F agrees to this. */
@@ -193,12 +193,13 @@ test('bench: wasm timings in Chromium (recorded in test-output/browser-bench.jso
         last = await window.stripflutter.engine.call('run', [json]);
         all.push(last.elapsed_ms);
       }
-      return { all, unknowns: last.unknowns, u: last.flutter.critical_wind_speed, solved: last.flutter.branches[0].wind_speed.length };
+      return { all, unknowns: last.unknowns, u: last.flutter.critical_wind_speed, source: last.flutter.critical_source, solved: last.flutter.branches[0].wind_speed.length };
     }, { json, repeats: REPEATS });
-    out.issue_22.push({ ...c, unknowns: times.unknowns, critical_wind_speed: times.u, speeds_solved: times.solved, median_in_wasm_ms: median(times.all), all_ms: times.all, native_ms: nativeMs(json) });
+    out.issue_22.push({ ...c, unknowns: times.unknowns, critical_wind_speed: times.u, critical_source: times.source, speeds_solved: times.solved, median_in_wasm_ms: median(times.all), all_ms: times.all, native_ms: nativeMs(json) });
   }
   const [grid, adaptive, plate] = out.issue_22;
-  assert.ok(grid.critical_wind_speed > 0, 'the extended study finds its flutter');
+  // The extended study brackets its flutter (lateral 1's branch near 285 m/s), not an upper bound at its start.
+  assert.equal(grid.critical_source, 'refined', 'the extended study finds and refines its flutter');
   assertClose(adaptive.critical_wind_speed, grid.critical_wind_speed, SAME_CRITICAL, 'adaptive against grid U_F');
   // The plate's flutter on 8 x 80 (docs/performance.md: 112.0786 m/s) against the two-degree-of-freedom check.
   assertClose(plate.critical_wind_speed, TWO_DOF_SPEED, TWO_DOF, '8 x 80 full-mode against the 2-DOF check');
