@@ -153,10 +153,13 @@ fn stay_layout_of_a_hundred_million_stays_is_refused_before_it_is_generated() {
 fn leg_segments_out_of_place_are_named() {
     // The tower runs from -30 to 62 m with 8 sections (11.5 m): a segment's top must lie above
     // the base, above the segment below and below the top, each by more than 1e-3 of that.
-    let cases: [(Value, &str, &str); 5] = [
+    let cases: [(Value, &str, &str); 7] = [
         (json!([{"to": -30.0, "inertia_across": 40.0}]), "towers[0].segments[0].to", "above the base"),
+        // Below the highest top so far, not only the one before it.
+        (json!([{"to": 10.0, "area": 9.0}, {"to": 5.0, "area": 9.0}, {"to": 7.0, "area": 9.0}]), "towers[0].segments[2].to", "above the segments below (10 m)"),
+        (json!([{"to": 10.0}]), "towers[0].segments[0]", "sets no section"),
         (json!([{"to": 62.0, "inertia_across": 40.0}]), "towers[0].segments[0].to", "below the tower's top"),
-        (json!([{"to": 10.0}, {"to": 5.0}]), "towers[0].segments[1].to", "above the segment below"),
+        (json!([{"to": 10.0, "area": 9.0}, {"to": 5.0, "area": 9.0}]), "towers[0].segments[1].to", "above the segments below"),
         (json!([{"to": 10.0, "area": -1.0}]), "towers[0].segments[0].area", "greater than 0"),
         (json!([{"to": 10.0, "inertia_across": 1e300}]), "towers[0].segments[0].inertia_across", "for a leg 92 m high"),
     ];
@@ -197,4 +200,66 @@ fn a_leg_segment_of_the_legs_own_section_changes_nothing_but_the_knots() {
     let stiffer = analysis::modes(&analysis::parse(&v).unwrap().0).unwrap().modes;
     let moved = a.iter().zip(&stiffer).map(|(x, y)| (y.frequency_hz / x.frequency_hz - 1.0).abs()).fold(0.0, f64::max);
     assert!(moved > 100.0 * SAME_SECTION_SPLIT, "largest change {moved}");
+}
+
+/// Two segment tops either side of the deck level, each nearer it than 1e-3 of a leg section
+/// (11.5 mm here) but farther apart than that: both are taken at the deck level, one double knot
+/// there (before: a triple knot, a hinge, the tower's sway 44 % low on Kap Shui Mun). The 18 mm
+/// segment between them has no section of its own, so the modes are those of one top at the
+/// deck level, to round-off.
+const SNAPPED_SAME: f64 = 1e-12;
+
+#[test]
+fn segment_tops_either_side_of_the_deck_level_make_one_double_knot() {
+    let modes = |segments: Value| {
+        let mut v = bridge();
+        v["towers"][0]["segments"] = segments;
+        analysis::modes(&analysis::parse(&v).unwrap_or_else(|e| panic!("{e}")).0).unwrap_or_else(|e| panic!("{e}")).modes
+    };
+    let one = modes(json!([{"to": 0.0, "inertia_across": 60.0}]));
+    let two = modes(json!([{"to": -0.009, "inertia_across": 60.0}, {"to": 0.009, "inertia_across": 5.0}]));
+    for (a, b) in one.iter().zip(&two) {
+        assert!((b.frequency_hz / a.frequency_hz - 1.0).abs() < SNAPPED_SAME, "mode {}: {} against {} Hz", a.number, b.frequency_hz, a.frequency_hz);
+    }
+}
+
+/// A leg whose top is within 1e-3 of a section of the deck level it bears (so the deck level is
+/// no knot of its own) and a segment top just below: the top is not snapped to a deck level that
+/// is no knot (before: "internal error: profile Cholesky"), and the model runs.
+#[test]
+fn a_segment_top_near_a_deck_level_that_is_no_knot_is_kept_where_it_is() {
+    let mut v = bridge();
+    v.as_object_mut().unwrap().remove("stay_layouts");
+    // Base -30 m, 8 sections: 1e-3 of a section is 3.75 mm; the deck (z = 0) 3 mm below the top.
+    v["towers"][0]["top"] = json!(0.003);
+    v["towers"][0]["cross_beams"] = json!([{"height": -1.0, "area": 4.0, "inertia": 3.0}]);
+    v["towers"][0]["segments"] = json!([{"to": -0.002, "inertia_across": 60.0}]);
+    let model = analysis::parse(&v).unwrap_or_else(|e| panic!("{e}")).0;
+    let modes = analysis::modes(&model).unwrap_or_else(|e| panic!("{e}")).modes;
+    assert!(modes.iter().all(|m| m.frequency_hz.is_finite()));
+}
+
+#[test]
+fn a_stepped_legs_sway_converges_at_the_splines_rate() {
+    // A tower standing free of the deck (no bearing, no stays), its legs three times as stiff
+    // below 10 m: its first sway, with 4 to 32 sections per leg against 64. The double knot at the
+    // step keeps the spline space holding the exact solution's kink in curvature, so the error
+    // falls as h^4 (Strang & Fix, as for the uniform column in tests/structure_column.rs): at
+    // least 12 times per halving (measured 1.4e-4, 1.1e-5, 2.7e-7, 1.7e-8). With a single knot
+    // there it falls only about twice per halving (measured 1.7e-2, 7.7e-3, 4.0e-3, 1.3e-3).
+    let sway = |sections: usize| {
+        let mut v = bridge();
+        v.as_object_mut().unwrap().remove("stay_layouts");
+        v["towers"][0]["connection"] = json!([]);
+        v["towers"][0]["sections"] = json!(sections);
+        v["towers"][0]["segments"] = json!([{"to": 10.0, "inertia_across": 60.0, "inertia_along": 36.0}]);
+        let modes = analysis::modes(&analysis::parse(&v).unwrap_or_else(|e| panic!("{e}")).0).unwrap_or_else(|e| panic!("{e}")).modes;
+        modes.iter().find(|m| m.kind == stripflutter::structure::modal::ModeKind::Tower).expect("a tower mode").frequency_hz
+    };
+    let reference = sway(64);
+    let errors: Vec<f64> = [4, 8, 16, 32].iter().map(|&s| (sway(s) / reference - 1.0).abs()).collect();
+    println!("errors against 64 sections: {errors:?}");
+    for w in errors.windows(2) {
+        assert!(w[1] < w[0] / 12.0, "{errors:?}");
+    }
 }

@@ -118,7 +118,8 @@ const LOWER_AREA: f64 = 2.0 * AREA;
 /// entries from E I / h^3 to E A / h.
 const EXACT_TOL: f64 = 1e-9;
 /// The axial tip flexibility with 10 sections and a double knot at the step is 3.1e-3 low (the
-/// strain jump smoothed over the sections next to it): the bound, with room for nothing else.
+/// strain jump smoothed over the sections next to it, which C1 splines converge to at first
+/// order only: 3.9e-4 at 80 sections, measured): the bound, with room for nothing else.
 const AXIAL_STEP_TOL: f64 = 4e-3;
 /// With a single knot at the step the tip flexibility across is 4.5e-2 low (measured): the
 /// double knot is what makes it exact.

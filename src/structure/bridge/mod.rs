@@ -156,11 +156,16 @@ impl Tower {
     /// The knots of a leg meeting the deck at height `z` [m]: `sections` spread from base to top
     /// through `z` and the segments' tops, each segment's top doubled (the curvature jumps where
     /// the section changes, [`crate::structure::column`]). A top within [`BREAK_SNAP`] of a mean
-    /// section from `z` is taken at `z` (two knots that close make the basis singular to
-    /// round-off); the validator keeps the tops that far from the ends and from each other.
+    /// section from `z` is taken at `z` when `z` is a knot of its own (two knots that close make
+    /// the basis singular to round-off), once however many tops snap there; the validator keeps
+    /// the tops that far from the ends and from each other.
     pub fn leg_knots(&self, z: f64) -> Vec<f64> {
         let snap = BREAK_SNAP * (self.top - self.base) / self.sections.max(1) as f64;
-        let tops: Vec<f64> = self.segments.iter().map(|s| if (s.to - z).abs() < snap { z } else { s.to }).collect();
+        // `knots_through` drops a break within `snap` of an end: then `z` is no knot to snap to.
+        let z_is_knot = z > self.base + snap && z < self.top - snap;
+        let mut tops: Vec<f64> = self.segments.iter().map(|s| if z_is_knot && (s.to - z).abs() < snap { z } else { s.to }).collect();
+        // The tops rise (validated), so tops snapped to `z` are neighbours: one double knot there.
+        tops.dedup();
         let mut breaks = tops.clone();
         breaks.push(z);
         let mut knots = knots_through(self.base, self.top, self.sections, &breaks);

@@ -115,6 +115,13 @@ pub fn check(
         for (k, s) in t.segments.iter().enumerate() {
             let q = |f: &str| format!("towers[{i}].segments[{k}].{f}");
             number(&mut e, "towers.segments.to", q("to"), s.to);
+            if s.area.is_none() && s.inertia_along.is_none() && s.inertia_across.is_none() {
+                e.push(FieldError::new(
+                    format!("towers[{i}].segments[{k}]"),
+                    "{...}",
+                    "sets no section: give its area, inertia_along or inertia_across (a field left out is the leg's own)",
+                ));
+            }
             leg_section(&mut e, "towers.segments", &q, values(s.area, s.inertia_along, s.inertia_across), height, m);
             if height.is_some() && s.to.is_finite() {
                 if s.to <= below.0 + snap {
@@ -122,7 +129,9 @@ pub fn check(
                 } else if s.to >= t.top - snap {
                     e.push(FieldError::new(q("to"), num(s.to), format!("must be below the tower's top ({} m) by more than {} m: above the last segment the leg has its own section", num(t.top), num(snap))));
                 }
-                below = (s.to, "the segment below");
+                if s.to > below.0 {
+                    below = (s.to, "the segments below");
+                }
             }
         }
         if t.legs.is_empty() {
