@@ -23,17 +23,13 @@ const INERTIA_ACROSS: f64 = 90.0;
 const YOUNG: f64 = 3.4e10;
 const DENSITY: f64 = 2500.0;
 
+/// The tower of these constants on `knots`, with `segments`.
+fn column(knots: Vec<f64>, segments: Vec<ColumnSegment>) -> ColumnModel {
+    ColumnModel::new(&Column { segments, knots, area: AREA, inertia_along: INERTIA_ALONG, inertia_across: INERTIA_ACROSS, young_modulus: YOUNG, density: DENSITY })
+}
+
 fn tower(sections: usize) -> ColumnModel {
-    let knots = (0..=sections).map(|k| BASE + HEIGHT * k as f64 / sections as f64).collect();
-    ColumnModel::new(&Column {
-        segments: vec![],
-        knots,
-        area: AREA,
-        inertia_along: INERTIA_ALONG,
-        inertia_across: INERTIA_ACROSS,
-        young_modulus: YOUNG,
-        density: DENSITY,
-    })
+    column((0..=sections).map(|k| BASE + HEIGHT * k as f64 / sections as f64).collect(), vec![])
 }
 
 fn bending_hz(root: f64, inertia: f64) -> f64 {
@@ -132,15 +128,7 @@ fn stepped(double: bool) -> ColumnModel {
     if double {
         knots.insert(4, knots[4]);
     }
-    ColumnModel::new(&Column {
-        segments: vec![ColumnSegment { to: BASE + STEP, area: LOWER_AREA, inertia_along: LOWER_ALONG, inertia_across: LOWER_ACROSS }],
-        knots,
-        area: AREA,
-        inertia_along: INERTIA_ALONG,
-        inertia_across: INERTIA_ACROSS,
-        young_modulus: YOUNG,
-        density: DENSITY,
-    })
+    column(knots, vec![ColumnSegment { to: BASE + STEP, area: LOWER_AREA, inertia_along: LOWER_ALONG, inertia_across: LOWER_ACROSS }])
 }
 
 /// Tip displacement of `family` under a unit tip force in that direction [m/N].

@@ -703,23 +703,16 @@ impl Walker {
                             Some(other) => self.err(&format!("{path}.connection"), describe(other), "must be a list of \"u\", \"v\", \"w\""),
                             None => {}
                         }
-                        match obj.get("cross_beams") {
-                            Some(Value::Array(a)) => {
-                                for (k, b) in a.iter().enumerate() {
-                                    self.object(&format!("{path}.cross_beams[{k}]"), b, &numeric("towers.cross_beams"));
+                        for (list, what) in [("cross_beams", "cross-beams"), ("segments", "leg segments")] {
+                            match obj.get(list) {
+                                Some(Value::Array(a)) => {
+                                    for (k, b) in a.iter().enumerate() {
+                                        self.object(&format!("{path}.{list}[{k}]"), b, &numeric(&format!("towers.{list}")));
+                                    }
                                 }
+                                Some(other) => self.err(&format!("{path}.{list}"), describe(other), &format!("must be a list of {what}")),
+                                None => {}
                             }
-                            Some(other) => self.err(&format!("{path}.cross_beams"), describe(other), "must be a list of cross-beams"),
-                            None => {}
-                        }
-                        match obj.get("segments") {
-                            Some(Value::Array(a)) => {
-                                for (k, b) in a.iter().enumerate() {
-                                    self.object(&format!("{path}.segments[{k}]"), b, &numeric("towers.segments"));
-                                }
-                            }
-                            Some(other) => self.err(&format!("{path}.segments"), describe(other), "must be a list of leg segments"),
-                            None => {}
                         }
                     }
                     "stay_layouts" => {
